@@ -1,13 +1,16 @@
 //! AIC benchmark (not a test): wall time and peak memory of the doublet-lattice AIC for
 //! 200, 800 and 2000 boxes at Mach 0.5, one reduced frequency and 17 reduced frequencies.
 //!
+//! The wing is mirror-symmetric about `y = 0`, so `DlmGeometry::new` solves it as its
+//! symmetric and antisymmetric halves; `direct` solves it whole, the cost of any layout
+//! without that symmetry.
+//!
 //! Run: `cargo bench --bench aic` (optionally `-- 200 800` to choose sizes, `-- --single
-//! 2000 quartic 1` for one run in a fresh process, as bench/aic_compare.sh does to measure
-//! peak memory per case).
+//! 2000 quartic 1 [direct]` for one run in a fresh process, as bench/aic_compare.sh does to
+//! measure peak memory per case).
 
 use smartase::aero::{
-    aic_from_normalwash, caero1_boxes, equal_divisions, Caero1Panel, DlmGeometry, DlmSettings,
-    Kernel, Symmetry,
+    caero1_boxes, equal_divisions, Caero1Panel, DlmGeometry, DlmSettings, Kernel, Symmetry,
 };
 use std::time::Instant;
 
@@ -45,7 +48,8 @@ fn peak_rss_mb() -> f64 {
         .map_or(f64::NAN, |kb| kb / 1024.0)
 }
 
-fn run(n: usize, kernel: Kernel, n_k: usize) {
+/// `direct`: solve the (mirror-symmetric) wing whole, as any non-symmetric layout is.
+fn run(n: usize, kernel: Kernel, n_k: usize, direct: bool) {
     let boxes = wing(n);
     let settings = DlmSettings {
         kernel,
@@ -60,34 +64,34 @@ fn run(n: usize, kernel: Kernel, n_k: usize) {
             .collect()
     };
     let t0 = Instant::now();
-    let geo = DlmGeometry::new(&boxes, 0.5, &settings).unwrap();
+    let geo = if direct {
+        DlmGeometry::without_mirror_split(&boxes, 0.5, &settings)
+    } else {
+        DlmGeometry::new(&boxes, 0.5, &settings)
+    }
+    .unwrap();
     let t_geo = t0.elapsed().as_secs_f64();
-    let mut t_d = 0.0;
-    let mut t_inv = 0.0;
+    let mut t_aic = 0.0;
     let mut check = 0.0;
     for &k in &ks {
         let t = Instant::now();
-        let d = geo.normalwash(k).unwrap();
+        let q = geo.aic(k).unwrap();
         let dt = t.elapsed().as_secs_f64();
-        t_d += dt;
+        t_aic += dt;
         if std::env::var_os("AIC_VERBOSE").is_some() {
-            println!("  k = {k:.4}: normalwash {dt:.3} s");
+            println!("  k = {k:.4}: AIC {dt:.3} s");
         }
-        let t = Instant::now();
-        let q = aic_from_normalwash(d).unwrap();
-        t_inv += t.elapsed().as_secs_f64();
         check += q[(0, 0)].re;
     }
-    let total = t_geo + t_d + t_inv;
     println!(
-        "boxes {:5} kernel {:9} n_k {:2}: total {:7.3} s (geometry+VLM {:.3} s, normalwash D(k) {:.3} s, inversion {:.3} s), peak RSS {:.0} MB [check {:.6e}]",
+        "boxes {:5} kernel {:9} n_k {:2} {}: total {:7.3} s (geometry+VLM {:.3} s, AIC(k) {:.3} s), peak RSS {:.0} MB [check {:.6e}]",
         boxes.len(),
         format!("{kernel:?}"),
         ks.len(),
-        total,
+        if geo.is_mirror_split() { "mirror split" } else { "whole       " },
+        t_geo + t_aic,
         t_geo,
-        t_d,
-        t_inv,
+        t_aic,
         peak_rss_mb(),
         check
     );
@@ -106,7 +110,12 @@ fn main() {
             Kernel::Quartic
         };
         let n_k: usize = args[3].parse().unwrap();
-        run(n, kernel, n_k);
+        run(
+            n,
+            kernel,
+            n_k,
+            args.get(4).map(String::as_str) == Some("direct"),
+        );
         return;
     }
     let sizes: Vec<usize> = if args.is_empty() {
@@ -118,7 +127,9 @@ fn main() {
     for &n in &sizes {
         for kernel in [Kernel::Quartic, Kernel::Parabolic] {
             for n_k in [1, 17] {
-                run(n, kernel, n_k);
+                for direct in [false, true] {
+                    run(n, kernel, n_k, direct);
+                }
             }
         }
     }

@@ -21,6 +21,8 @@ use std::f64::consts::PI;
 use super::geometry::BoxGeometry;
 use super::integrate::{fit, integrate_shifted, line_integrals};
 use super::kernel::{kernel_increment, Approximation, Series};
+use super::lanes::{select, splat, C4, F4};
+use super::mirror::MirrorPairs;
 use super::vlm::horseshoe_normalwash;
 use super::AeroError;
 
@@ -115,10 +117,39 @@ struct Receiver {
     sin_g: f64,
 }
 
+/// Four receiving points (the lanes of the kernel evaluation).
+#[derive(Debug, Clone, Copy)]
+struct ReceiverLanes {
+    x: F4,
+    y: F4,
+    z: F4,
+    cos_g: F4,
+    sin_g: F4,
+}
+
+impl ReceiverLanes {
+    /// Receivers `i0 .. i0 + 4`; past the end, the last receiver again (its lanes are
+    /// computed and dropped).
+    fn gather(receivers: &[Receiver], i0: usize) -> ReceiverLanes {
+        let r = |l: usize| &receivers[(i0 + l).min(receivers.len() - 1)];
+        let lanes = |f: &dyn Fn(&Receiver) -> f64| F4::from([f(r(0)), f(r(1)), f(r(2)), f(r(3))]);
+        ReceiverLanes {
+            x: lanes(&|r| r.p[0]),
+            y: lanes(&|r| r.p[1]),
+            z: lanes(&|r| r.p[2]),
+            cos_g: lanes(&|r| r.cos_g),
+            sin_g: lanes(&|r| r.sin_g),
+        }
+    }
+}
+
 /// Sending doublet line (a box or one of its images), contributing to column `col`.
 #[derive(Debug, Clone, Copy)]
 struct Sender {
     factor: f64,
+    /// Which part of a split lattice the sender adds to (0: the box itself and its XY
+    /// image; 1: its XZ images).
+    part: usize,
     mid: [f64; 3],
     e: f64,
     tan_sweep: f64,
@@ -135,6 +166,7 @@ impl Sender {
         let two_e = (d[1] * d[1] + d[2] * d[2]).sqrt();
         let s = Sender {
             factor,
+            part: 0,
             mid: [
                 0.5 * (a[0] + o[0]),
                 0.5 * (a[1] + o[1]),
@@ -150,20 +182,47 @@ impl Sender {
     }
 }
 
-/// Doublet-lattice geometry at one Mach number: the receiving points, the sending doublet
-/// lines with their symmetry images, and the steady vortex-lattice normalwash matrix, all
-/// independent of the reduced frequency. Build once per Mach, then call [`DlmGeometry::aic`]
-/// or [`DlmGeometry::aic_many`] for each reduced frequency.
+/// Doublet-lattice geometry at one Mach number, independent of the reduced frequency.
+/// Build once per Mach, then call [`DlmGeometry::aic`] or [`DlmGeometry::aic_many`] for each
+/// reduced frequency.
+///
+/// A full model (no XZ symmetry) whose boxes are mirror images in pairs about `y = 0` is
+/// solved as its symmetric and antisymmetric halves and put back together (exact; half the
+/// kernel work, a quarter of the inversion work); [`DlmGeometry::without_mirror_split`]
+/// solves it whole.
 #[derive(Debug, Clone)]
 pub struct DlmGeometry {
     mach: f64,
+    n: usize,
+    split: Split,
+}
+
+#[derive(Debug, Clone)]
+enum Split {
+    /// One lattice of all the boxes.
+    Whole(Lattice),
+    /// A mirror-symmetric full model as its symmetric and antisymmetric halves: the half
+    /// model with its XZ images kept apart (`parts = 2`).
+    Mirror { pairs: MirrorPairs, halves: Lattice },
+}
+
+/// The receiving points, the sending doublet lines with their symmetry images, and the
+/// steady vortex-lattice normalwash matrix of one set of boxes.
+#[derive(Debug, Clone)]
+struct Lattice {
+    mach: f64,
     settings: DlmSettings,
     n: usize,
-    receivers: Vec<Receiver>,
+    /// The receivers in groups of four.
+    receiver_lanes: Vec<ReceiverLanes>,
     /// `images` senders per box, box-major.
     senders: Vec<Sender>,
     images: usize,
-    /// Steady normalwash factors `D_jj^VLM`, column-major, images included.
+    /// 1, or 2 for the halves of a mirror-split model: the normalwash of the boxes and of
+    /// their XZ images kept apart, `D^s = D_0 + D_1` and `D^a = D_0 - D_1`.
+    parts: usize,
+    /// Steady normalwash factors `D_jj^VLM` (images included), a column of `n` per box
+    /// and part, box-major.
     d_vlm: Vec<f64>,
 }
 
@@ -184,6 +243,113 @@ impl DlmGeometry {
         mach: f64,
         settings: &DlmSettings,
     ) -> Result<DlmGeometry, AeroError> {
+        if settings.symmetry.xz == Mirror::None {
+            if let Some(pairs) = MirrorPairs::find(boxes) {
+                let half = pairs.half_boxes(boxes);
+                let with = |xz| DlmSettings {
+                    symmetry: Symmetry {
+                        xz,
+                        ..settings.symmetry
+                    },
+                    ..*settings
+                };
+                return Ok(DlmGeometry {
+                    mach,
+                    n: boxes.len(),
+                    split: Split::Mirror {
+                        pairs,
+                        halves: Lattice::new(&half, mach, &with(Mirror::Symmetric), true)?,
+                    },
+                });
+            }
+        }
+        DlmGeometry::without_mirror_split(boxes, mach, settings)
+    }
+
+    /// [`DlmGeometry::new`], solving a mirror-symmetric full model whole (the reference
+    /// for the split, and the general case's cost in the benchmark).
+    pub fn without_mirror_split(
+        boxes: &[BoxGeometry],
+        mach: f64,
+        settings: &DlmSettings,
+    ) -> Result<DlmGeometry, AeroError> {
+        Ok(DlmGeometry {
+            mach,
+            n: boxes.len(),
+            split: Split::Whole(Lattice::new(boxes, mach, settings, false)?),
+        })
+    }
+
+    /// Number of boxes (the order of the AIC).
+    pub fn n_boxes(&self) -> usize {
+        self.n
+    }
+
+    /// The Mach number this geometry was prepared for.
+    pub fn mach(&self) -> f64 {
+        self.mach
+    }
+
+    /// Whether the model is solved as its symmetric and antisymmetric halves.
+    pub fn is_mirror_split(&self) -> bool {
+        matches!(self.split, Split::Mirror { .. })
+    }
+
+    /// The steady vortex-lattice normalwash matrix `D_jj^VLM` (n x n, real).
+    pub fn steady_normalwash(&self) -> Mat<f64> {
+        match &self.split {
+            Split::Whole(l) => l.steady_normalwash(0),
+            Split::Mirror { pairs, halves } => {
+                let (d0, d1) = (halves.steady_normalwash(0), halves.steady_normalwash(1));
+                pairs.assemble(&(&d0 + &d1), &(&d0 - &d1))
+            }
+        }
+    }
+
+    /// Normalwash matrix `D_jj(k)`: `w_j / V` induced at the collocation points (along their
+    /// normals) by `Delta Cp` on the boxes, at reduced frequency `k = omega b / V`
+    /// (time dependence `e^{i omega t}`). At `k = 0` it is the vortex lattice exactly.
+    pub fn normalwash(&self, k: f64) -> Result<Mat<c64>, AeroError> {
+        match &self.split {
+            Split::Whole(l) => l.normalwash(k),
+            Split::Mirror { pairs, halves } => {
+                let (d_s, d_a) = halves.symmetric_antisymmetric(k)?;
+                Ok(pairs.assemble(&d_s, &d_a))
+            }
+        }
+    }
+
+    /// Aerodynamic influence coefficients `Q_jj(k) = -D_jj(k)^{-1}` (n x n, complex):
+    /// `Delta Cp_j = Q_jj w_j / V`, with `w_j / V` positive for flow through the box from the
+    /// negative side of its normal (positive angle of attack) and `Delta Cp` positive for a
+    /// force along the normal. `k = omega b / V`, time dependence `e^{i omega t}`.
+    pub fn aic(&self, k: f64) -> Result<Mat<c64>, AeroError> {
+        match &self.split {
+            Split::Whole(l) => aic_from_normalwash(l.normalwash(k)?),
+            Split::Mirror { pairs, halves } => {
+                let (d_s, d_a) = halves.symmetric_antisymmetric(k)?;
+                let q_s = aic_from_normalwash(d_s)?;
+                let q_a = aic_from_normalwash(d_a)?;
+                Ok(pairs.assemble(&q_s, &q_a))
+            }
+        }
+    }
+
+    /// [`DlmGeometry::aic`] for several reduced frequencies, reusing the geometry.
+    pub fn aic_many(&self, ks: &[f64]) -> Result<Vec<Mat<c64>>, AeroError> {
+        ks.iter().map(|&k| self.aic(k)).collect()
+    }
+}
+
+impl Lattice {
+    /// The lattice of `boxes`; `split`: keep the XZ images apart (`parts = 2`, the
+    /// settings' `xz` must be `Symmetric`).
+    fn new(
+        boxes: &[BoxGeometry],
+        mach: f64,
+        settings: &DlmSettings,
+        split: bool,
+    ) -> Result<Lattice, AeroError> {
         check_mach(mach)?;
         let b = settings.reference_semichord;
         if !(b.is_finite() && b > 0.0) {
@@ -227,55 +393,64 @@ impl DlmGeometry {
                 if let Some(ax) = m2 {
                     img = img.mirrored(ax);
                 }
-                let (s, a, o) = Sender::from_box(&img, f);
+                let (mut s, a, o) = Sender::from_box(&img, f);
+                s.part = usize::from(split && m1 == Some(1));
                 senders.push(s);
                 lines.push((a, o));
             }
         }
         let beta = (1.0 - mach * mach).sqrt();
-        let mut d_vlm = vec![0.0; n * n];
-        d_vlm.par_chunks_mut(n).enumerate().for_each(|(j, col)| {
-            for (i, r) in receivers.iter().enumerate() {
-                let mut v = 0.0;
+        let parts = if split { 2 } else { 1 };
+        let mut d_vlm = vec![0.0; parts * n * n];
+        d_vlm
+            .par_chunks_mut(parts * n)
+            .enumerate()
+            .for_each(|(j, cols)| {
                 for m in 0..images {
                     let s = &senders[j * images + m];
                     let (a, o) = lines[j * images + m];
-                    v += s.factor
-                        * horseshoe_normalwash(r.p, (-r.sin_g, r.cos_g), a, o, s.chord, beta);
+                    let col = &mut cols[s.part * n..(s.part + 1) * n];
+                    for (i, r) in receivers.iter().enumerate() {
+                        col[i] += s.factor
+                            * horseshoe_normalwash(r.p, (-r.sin_g, r.cos_g), a, o, s.chord, beta);
+                    }
                 }
-                col[i] = v;
-            }
-        });
-        Ok(DlmGeometry {
+            });
+        let receiver_lanes = (0..n)
+            .step_by(4)
+            .map(|i0| ReceiverLanes::gather(&receivers, i0))
+            .collect();
+        Ok(Lattice {
             mach,
             settings: *settings,
             n,
-            receivers,
+            receiver_lanes,
             senders,
             images,
+            parts,
             d_vlm,
         })
     }
 
-    /// Number of boxes (the order of the AIC).
-    pub fn n_boxes(&self) -> usize {
-        self.n
+    /// The steady normalwash matrix of `part`.
+    fn steady_normalwash(&self, part: usize) -> Mat<f64> {
+        let n = self.n;
+        Mat::from_fn(n, n, |i, j| self.d_vlm[(j * self.parts + part) * n + i])
     }
 
-    /// The Mach number this geometry was prepared for.
-    pub fn mach(&self) -> f64 {
-        self.mach
+    /// `(D^s, D^a) = (D_0 + D_1, D_0 - D_1)` of a split lattice.
+    fn symmetric_antisymmetric(&self, k: f64) -> Result<(Mat<c64>, Mat<c64>), AeroError> {
+        let n = self.n;
+        let d = self.normalwash(k)?;
+        let part = |p: usize, j: usize| d.col(2 * j + p);
+        let d_s = Mat::from_fn(n, n, |i, j| part(0, j)[i] + part(1, j)[i]);
+        let d_a = Mat::from_fn(n, n, |i, j| part(0, j)[i] - part(1, j)[i]);
+        Ok((d_s, d_a))
     }
 
-    /// The steady vortex-lattice normalwash matrix `D_jj^VLM` (n x n, real).
-    pub fn steady_normalwash(&self) -> Mat<f64> {
-        Mat::from_fn(self.n, self.n, |i, j| self.d_vlm[j * self.n + i])
-    }
-
-    /// Normalwash matrix `D_jj(k)`: `w_j / V` induced at the collocation points (along their
-    /// normals) by `Delta Cp` on the boxes, at reduced frequency `k = omega b / V`
-    /// (time dependence `e^{i omega t}`). At `k = 0` it is the vortex lattice exactly.
-    pub fn normalwash(&self, k: f64) -> Result<Mat<c64>, AeroError> {
+    /// [`DlmGeometry::normalwash`] of these boxes, `n x (parts n)`: column `parts j + p` is
+    /// part `p` of box `j`.
+    fn normalwash(&self, k: f64) -> Result<Mat<c64>, AeroError> {
         if !(k.is_finite() && k >= 0.0) {
             return Err(AeroError::InvalidReducedFrequency { k });
         }
@@ -294,57 +469,47 @@ impl DlmGeometry {
             .iter()
             .map(|s| c64::from_polar(1.0, k_dim * 0.5 * s.e * s.tan_sweep))
             .collect();
-        let mut d = Mat::<c64>::zeros(n, n);
-        d.par_col_iter_mut().enumerate().for_each(|(j, mut col)| {
-            let vlm = &self.d_vlm[j * n..(j + 1) * n];
-            let range = j * self.images..(j + 1) * self.images;
-            let sends = &self.senders[range.clone()];
-            let rots = &rot[range];
-            for i in 0..n {
-                let mut v = c64::new(vlm[i], 0.0);
-                if k_dim > 0.0 {
-                    for (s, &rot) in sends.iter().zip(rots) {
-                        v += s.factor
-                            * pair_increment(
-                                &self.receivers[i],
-                                s,
-                                rot,
-                                k_dim,
-                                self.mach,
-                                beta2,
-                                kernel,
-                                &series,
-                            );
+        let parts = self.parts;
+        let mut d = Mat::<c64>::zeros(n, parts * n);
+        d.par_col_chunks_mut(parts)
+            .enumerate()
+            .for_each(|(j, mut cols)| {
+                let vlm = &self.d_vlm[j * parts * n..(j + 1) * parts * n];
+                let range = j * self.images..(j + 1) * self.images;
+                let sends = &self.senders[range.clone()];
+                let rots = &rot[range];
+                for (chunk, r) in self.receiver_lanes.iter().enumerate() {
+                    let i0 = 4 * chunk;
+                    let mut v = [C4::ZERO; 2];
+                    if k_dim > 0.0 {
+                        for (s, &rot) in sends.iter().zip(rots) {
+                            v[s.part] +=
+                                pair_increment(r, s, rot, k_dim, self.mach, beta2, kernel, &series)
+                                    * s.factor;
+                        }
+                    }
+                    for (p, v) in v.iter().enumerate().take(parts) {
+                        for l in 0..4.min(n - i0) {
+                            cols[(i0 + l, p)] = c64::new(vlm[p * n + i0 + l], 0.0) + v.lane(l);
+                        }
                     }
                 }
-                col[i] = v;
-            }
-        });
+            });
         Ok(d)
-    }
-
-    /// Aerodynamic influence coefficients `Q_jj(k) = -D_jj(k)^{-1}` (n x n, complex):
-    /// `Delta Cp_j = Q_jj w_j / V`, with `w_j / V` positive for flow through the box from the
-    /// negative side of its normal (positive angle of attack) and `Delta Cp` positive for a
-    /// force along the normal. `k = omega b / V`, time dependence `e^{i omega t}`.
-    pub fn aic(&self, k: f64) -> Result<Mat<c64>, AeroError> {
-        let d = self.normalwash(k)?;
-        aic_from_normalwash(d)
-    }
-
-    /// [`DlmGeometry::aic`] for several reduced frequencies, reusing the geometry.
-    pub fn aic_many(&self, ks: &[f64]) -> Result<Vec<Mat<c64>>, AeroError> {
-        ks.iter().map(|&k| self.aic(k)).collect()
     }
 }
 
 /// AIC from a normalwash matrix: `Q_jj = -D_jj^{-1}`, by LU with partial pivoting in place
-/// (faer), then triangular solves for the columns of `-I` in blocks, so that the peak memory
-/// is two n x n complex matrices. A zero or non-finite pivot, or a non-finite result, is
-/// reported as [`AeroError::SingularNormalwash`].
+/// (faer), then the inverse from the factors (triangular inverses and their product,
+/// `2 n^3` complex multiply-adds in all instead of `8/3 n^3` for solving against `I`). A
+/// non-finite pivot, one below `1e-13` of the largest, or a non-finite result, is reported
+/// as [`AeroError::SingularNormalwash`].
 pub fn aic_from_normalwash(mut d: Mat<c64>) -> Result<Mat<c64>, AeroError> {
     use faer::dyn_stack::{MemBuffer, MemStack};
-    use faer::linalg::lu::partial_pivoting::{factor, solve};
+    use faer::linalg::lu::partial_pivoting::factor;
+    use faer::linalg::matmul::triangular::{matmul, BlockStructure};
+    use faer::linalg::triangular_inverse::{invert_unit_lower_triangular, invert_upper_triangular};
+    use faer::Accum;
     let n = d.nrows();
     let par = faer::get_global_parallelism();
     let mut fwd = vec![0usize; n];
@@ -363,35 +528,33 @@ pub fn aic_from_normalwash(mut d: Mat<c64>) -> Result<Mat<c64>, AeroError> {
         MemStack::new(&mut mem),
         Default::default(),
     );
+    // A pivot at round-off level of the largest one is a singular matrix (coincident
+    // boxes give exactly dependent rows only in exact arithmetic).
+    let largest = (0..n).map(|i| d[(i, i)].norm()).fold(0.0, f64::max);
     for i in 0..n {
         let u = d[(i, i)];
-        if !(u.re.is_finite() && u.im.is_finite()) || u.norm() == 0.0 {
+        if !(u.re.is_finite() && u.im.is_finite()) || u.norm() <= 1e-13 * largest {
             return Err(AeroError::SingularNormalwash { index: i });
         }
     }
-    let mut x = Mat::<c64>::from_fn(n, n, |i, j| {
-        if i == j {
-            c64::new(-1.0, 0.0)
-        } else {
-            c64::new(0.0, 0.0)
-        }
-    });
-    let block = n.clamp(1, 256);
-    let mut mem = MemBuffer::new(solve::solve_in_place_scratch::<usize, c64>(n, block, par));
-    let mut j0 = 0;
-    while j0 < n {
-        let w = block.min(n - j0);
-        // The unit-lower L and the upper U share the factored matrix.
-        solve::solve_in_place(
-            d.as_ref(),
-            d.as_ref(),
-            perm,
-            x.as_mut().subcols_mut(j0, w),
-            par,
-            MemStack::new(&mut mem),
-        );
-        j0 += w;
-    }
+    drop(mem);
+    // faer's `lu::partial_pivoting::inverse`, with the factored matrix's own storage reused
+    // for the product `-U^{-1} L^{-1}` (two n x n complex matrices at the peak, not three).
+    let mut x = Mat::<c64>::zeros(n, n);
+    invert_unit_lower_triangular(x.as_mut(), d.as_ref(), par);
+    invert_upper_triangular(x.as_mut(), d.as_ref(), par);
+    matmul(
+        d.as_mut(),
+        BlockStructure::Rectangular,
+        Accum::Replace,
+        x.as_ref(),
+        BlockStructure::TriangularUpper,
+        x.as_ref(),
+        BlockStructure::UnitTriangularLower,
+        c64::new(-1.0, 0.0),
+        par,
+    );
+    faer::perm::permute_cols(x.as_mut(), d.as_ref(), perm.inverse());
     for j in 0..n {
         for i in 0..n {
             let v = x[(i, j)];
@@ -403,11 +566,12 @@ pub fn aic_from_normalwash(mut d: Mat<c64>) -> Result<Mat<c64>, AeroError> {
     Ok(x)
 }
 
-/// Oscillatory increment `D_rs - D_rs^VLM` of one (receiving point, doublet line) pair,
+/// Oscillatory increment `D_rs - D_rs^VLM` of four receiving points and one doublet line,
 /// `k_dim = omega / V`.
-#[inline]
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
 fn pair_increment(
-    r: &Receiver,
+    r: &ReceiverLanes,
     s: &Sender,
     rot: c64,
     k_dim: f64,
@@ -415,33 +579,30 @@ fn pair_increment(
     beta2: f64,
     kernel: Kernel,
     series: &Series,
-) -> c64 {
-    let dx = r.p[0] - s.mid[0];
-    let dy = r.p[1] - s.mid[1];
-    let dz = r.p[2] - s.mid[2];
+) -> C4 {
+    let dx = r.x - s.mid[0];
+    let dy = r.y - s.mid[1];
+    let dz = r.z - s.mid[2];
     let ybar = dy * s.cos_g + dz * s.sin_g;
     let zbar = dz * s.cos_g - dy * s.sin_g;
     let e = s.e;
-    if zbar.abs() <= 1e-3 * e && (ybar.abs() - e).abs() <= 1e-9 * e {
-        // A coplanar receiving point on the trailing edge line of the doublet line (the
-        // 1 / (y - eta)^2 finite part is infinite there): mean of the two sides, where the
-        // 1 / (y - e) parts cancel, like the vortex lattice's cut-off on a trailing vortex.
-        let d = 1e-6 * e;
-        let args = (r, s, rot, k_dim, mach, beta2, kernel, series);
-        return 0.5
-            * (pair_increment_at(args, dx, ybar + d, zbar)
-                + pair_increment_at(args, dx, ybar - d, zbar));
+    let args = (r, s, rot, k_dim, mach, beta2, kernel, series);
+    let on_edge =
+        zbar.abs().simd_le(splat(1e-3 * e)) & (ybar.abs() - e).abs().simd_le(splat(1e-9 * e));
+    if !on_edge.any() {
+        return pair_increment_at(args, dx, ybar, zbar);
     }
-    pair_increment_at(
-        (r, s, rot, k_dim, mach, beta2, kernel, series),
-        dx,
-        ybar,
-        zbar,
-    )
+    // A coplanar receiving point on the trailing edge line of the doublet line (the
+    // 1 / (y - eta)^2 finite part is infinite there): mean of the two sides, where the
+    // 1 / (y - e) parts cancel, like the vortex lattice's cut-off on a trailing vortex.
+    let d = select(on_edge, splat(1e-6 * e), F4::ZERO);
+    let plus = pair_increment_at(args, dx, ybar + d, zbar);
+    let minus = pair_increment_at(args, dx, ybar - d, zbar);
+    C4::select(on_edge, (plus + minus) * 0.5, plus)
 }
 
 type PairArgs<'a> = (
-    &'a Receiver,
+    &'a ReceiverLanes,
     &'a Sender,
     c64,
     f64,
@@ -451,9 +612,9 @@ type PairArgs<'a> = (
     &'a Series,
 );
 
-/// [`pair_increment`] at given local coordinates of the receiving point.
-#[inline]
-fn pair_increment_at(args: PairArgs<'_>, dx: f64, ybar: f64, zbar: f64) -> c64 {
+/// [`pair_increment`] at given local coordinates of the receiving points.
+#[inline(always)]
+fn pair_increment_at(args: PairArgs<'_>, dx: F4, ybar: F4, zbar: F4) -> C4 {
     let (r, s, rot, k_dim, mach, beta2, kernel, series) = args;
     // Receiving normal relative to the sending one.
     let cos_rel = r.cos_g * s.cos_g + r.sin_g * s.sin_g;
@@ -462,7 +623,7 @@ fn pair_increment_at(args: PairArgs<'_>, dx: f64, ybar: f64, zbar: f64) -> c64 {
     let etas3 = [-e, 0.0, e];
     let etas5 = [-e, -0.5 * e, 0.0, 0.5 * e, e];
     // e^{-i k x0} at the stations: x0 = dx - eta tan(sweep).
-    let base = c64::from_polar(1.0, -k_dim * dx);
+    let base = C4::cis(dx * -k_dim);
     let rot2 = rot * rot;
     let phase3 = [base * rot2.conj(), base, base * rot2];
     let phase5 = [
@@ -472,28 +633,28 @@ fn pair_increment_at(args: PairArgs<'_>, dx: f64, ybar: f64, zbar: f64) -> c64 {
         base * rot,
         base * rot2,
     ];
-    let (etas, phases): (&[f64], &[c64]) = match kernel {
+    let (etas, phases): (&[f64], &[C4]) = match kernel {
         Kernel::Parabolic => (&etas3, &phase3),
         Kernel::Quartic => (&etas5, &phase5),
     };
-    let zero = c64::new(0.0, 0.0);
-    let mut p1 = [zero; 5];
-    let mut p2 = [zero; 5];
+    let mut p1 = [C4::ZERO; 5];
+    let mut p2 = [C4::ZERO; 5];
     for (m, &eta) in etas.iter().enumerate() {
         let x0 = dx - eta * s.tan_sweep;
         let t = ybar - eta;
         let r1 = (t * t + zbar * zbar).sqrt();
         let (k1, k2) = kernel_increment(series, x0, r1, k_dim, mach, beta2, phases[m]);
-        p1[m] = -k1 * cos_rel;
-        p2[m] = -k2 * (zbar * (zbar * cos_rel - t * sin_rel));
+        p1[m] = -(k1 * cos_rel);
+        p2[m] = -(k2 * (zbar * (zbar * cos_rel - t * sin_rel)));
     }
     let ne = etas.len();
     let ints = line_integrals(ybar, zbar, e, kernel == Kernel::Parabolic);
     let c1 = fit(&p1[..ne], e);
     let mut sum = integrate_shifted(&c1, ybar, &ints.j);
-    if !ints.coplanar {
+    if !ints.coplanar.all() {
         let c2 = fit(&p2[..ne], e);
-        sum += integrate_shifted(&c2, ybar, &ints.g);
+        let planar = integrate_shifted(&c2, ybar, &ints.g);
+        sum += C4::select(ints.coplanar, C4::ZERO, planar);
     }
     sum * (s.chord / (8.0 * PI))
 }

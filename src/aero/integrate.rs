@@ -16,73 +16,75 @@
 //! finite part while `|2 e z / (y^2 + z^2 - e^2)| <= 0.3`; the quartic method (Rodden
 //! 1998, eqs. 22-25) keeps the full value including the `pi / |z|` term.
 
-use num_complex::Complex64 as c64;
+use super::lanes::{select, splat, C4, F4};
 
-/// Spanwise integrals of one (receiving point, doublet line) pair.
+/// Spanwise integrals of one (receiving point, doublet line) pair, on four lanes.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct LineIntegrals {
     /// `J_0 .. J_4` (planar denominator).
-    pub j: [f64; 5],
-    /// `G_0 .. G_4` (non-planar denominator); unused when `coplanar`.
-    pub g: [f64; 5],
-    /// The point is (numerically) in the plane of the doublet line.
-    pub coplanar: bool,
+    pub j: [F4; 5],
+    /// `G_0 .. G_4` (non-planar denominator); meaningless in the `coplanar` lanes, and not
+    /// computed when all lanes are coplanar.
+    pub g: [F4; 5],
+    /// Mask of the lanes whose point is (numerically) in the plane of the doublet line.
+    pub coplanar: F4,
 }
 
-/// Integrals for a receiving point at `(ybar, zbar)` relative to the doublet-line centre,
+/// Integrals for receiving points at `(ybar, zbar)` relative to the doublet-line centre,
 /// half-span `e`; `keep_finite_part_near` selects the parabolic method's near-plane rule.
-#[inline]
+#[inline(always)]
 pub(crate) fn line_integrals(
-    ybar: f64,
-    zbar: f64,
+    ybar: F4,
+    zbar: F4,
     e: f64,
     keep_finite_part_near: bool,
 ) -> LineIntegrals {
-    let ta = -e - ybar;
-    let tb = e - ybar;
+    let zero = F4::ZERO;
+    let ta = -ybar - e;
+    let tb = -ybar + e;
     let az = zbar.abs();
-    let coplanar = az <= 1e-3 * e;
-    let z2 = if coplanar { 0.0 } else { zbar * zbar };
-    let mut j = [0.0; 5];
-    let mut g = [0.0; 5];
+    let coplanar = az.simd_le(splat(1e-3 * e));
+    let z2 = select(coplanar, zero, zbar * zbar);
     let dsq = ybar * ybar + z2 - e * e;
-    j[0] = if coplanar {
-        2.0 * e / dsq
-    } else {
-        let ratio = 2.0 * e * az / dsq;
-        if keep_finite_part_near && ratio.abs() <= 0.3 {
-            ratio.atan() / az
-        } else {
-            (2.0 * e * az).atan2(dsq) / az
-        }
-    };
+    let two_e_z = az * (2.0 * e);
+    let mut j0 = two_e_z.atan2(dsq) / az;
+    if keep_finite_part_near {
+        let ratio = two_e_z / dsq;
+        j0 = select(ratio.abs().simd_le(splat(0.3)), ratio.atan() / az, j0);
+    }
+    let j0 = select(coplanar, (2.0 * e) / dsq, j0);
     let qa = ta * ta + z2;
     let qb = tb * tb + z2;
-    j[1] = 0.5 * (qb / qa).ln();
-    j[2] = (tb - ta) - z2 * j[0];
-    j[3] = 0.5 * (tb * tb - ta * ta) - z2 * j[1];
-    j[4] = (tb * tb * tb - ta * ta * ta) / 3.0 - z2 * j[2];
-    if !coplanar {
-        g[0] = (tb / qb - ta / qa + j[0]) / (2.0 * z2);
-        g[1] = -0.5 * (1.0 / qb - 1.0 / qa);
-        g[2] = j[0] - z2 * g[0];
-        g[3] = j[1] - z2 * g[1];
-        g[4] = j[2] - z2 * g[2];
+    let j1 = (qb / qa).ln() * 0.5;
+    let j2 = (tb - ta) - z2 * j0;
+    let j3 = (tb * tb - ta * ta) * 0.5 - z2 * j1;
+    let j4 = (tb * tb * tb - ta * ta * ta) * (1.0 / 3.0) - z2 * j2;
+    let mut g = [zero; 5];
+    if !coplanar.all() {
+        g[0] = (tb / qb - ta / qa + j0) / (z2 * 2.0);
+        g[1] = (qb.recip() - qa.recip()) * -0.5;
+        g[2] = j0 - z2 * g[0];
+        g[3] = j1 - z2 * g[1];
+        g[4] = j2 - z2 * g[2];
     }
-    LineIntegrals { j, g, coplanar }
+    LineIntegrals {
+        j: [j0, j1, j2, j3, j4],
+        g,
+        coplanar,
+    }
 }
 
 /// Coefficients `c_0 .. c_4` of `sum c_m eta^m` through values at `eta = -e, 0, e` (three
 /// values: parabola, Rodden 1971 eqs. 28-30) or `-e, -e/2, 0, e/2, e` (five values:
 /// quartic, Rodden 1998 eqs. 15-19).
-#[inline]
-pub(crate) fn fit(values: &[c64], e: f64) -> [c64; 5] {
-    let z = c64::new(0.0, 0.0);
+#[inline(always)]
+pub(crate) fn fit(values: &[C4], e: f64) -> [C4; 5] {
+    let z = C4::ZERO;
     match values {
         [pm, p0, pp] => [
             *p0,
-            (pp - pm) / (2.0 * e),
-            (pm - 2.0 * p0 + pp) / (2.0 * e * e),
+            (*pp - *pm) * (1.0 / (2.0 * e)),
+            (*pm - *p0 * 2.0 + *pp) * (1.0 / (2.0 * e * e)),
             z,
             z,
         ],
@@ -90,10 +92,10 @@ pub(crate) fn fit(values: &[c64], e: f64) -> [c64; 5] {
             let e2 = e * e;
             [
                 *p0,
-                (pm - 8.0 * pmh + 8.0 * pph - pp) / (6.0 * e),
-                -(pm - 16.0 * pmh + 30.0 * p0 - 16.0 * pph + pp) / (6.0 * e2),
-                -2.0 * (pm - 2.0 * pmh + 2.0 * pph - pp) / (3.0 * e2 * e),
-                2.0 * (pm - 4.0 * pmh + 6.0 * p0 - 4.0 * pph + pp) / (3.0 * e2 * e2),
+                (*pm - *pmh * 8.0 + *pph * 8.0 - *pp) * (1.0 / (6.0 * e)),
+                (*pm - *pmh * 16.0 + *p0 * 30.0 - *pph * 16.0 + *pp) * (-1.0 / (6.0 * e2)),
+                (*pm - *pmh * 2.0 + *pph * 2.0 - *pp) * (-2.0 / (3.0 * e2 * e)),
+                (*pm - *pmh * 4.0 + *p0 * 6.0 - *pph * 4.0 + *pp) * (2.0 / (3.0 * e2 * e2)),
             ]
         }
         _ => unreachable!("three or five stations"),
@@ -102,14 +104,14 @@ pub(crate) fn fit(values: &[c64], e: f64) -> [c64; 5] {
 
 /// `int_{-e}^{e} sum c_m eta^m / (...)` given the integrals in `t = eta - ybar`: the
 /// polynomial is re-expanded about `ybar` (binomial shift) and dotted with `ints`.
-#[inline]
-pub(crate) fn integrate_shifted(c: &[c64; 5], ybar: f64, ints: &[f64; 5]) -> c64 {
+#[inline(always)]
+pub(crate) fn integrate_shifted(c: &[C4; 5], ybar: F4, ints: &[F4; 5]) -> C4 {
     let y = ybar;
     let y2 = y * y;
     let q0 = c[0] + c[1] * y + c[2] * y2 + c[3] * (y2 * y) + c[4] * (y2 * y2);
-    let q1 = c[1] + 2.0 * y * c[2] + 3.0 * y2 * c[3] + 4.0 * y2 * y * c[4];
-    let q2 = c[2] + 3.0 * y * c[3] + 6.0 * y2 * c[4];
-    let q3 = c[3] + 4.0 * y * c[4];
+    let q1 = c[1] + c[2] * (y * 2.0) + c[3] * (y2 * 3.0) + c[4] * (y2 * y * 4.0);
+    let q2 = c[2] + c[3] * (y * 3.0) + c[4] * (y2 * 6.0);
+    let q3 = c[3] + c[4] * (y * 4.0);
     let q4 = c[4];
     q0 * ints[0] + q1 * ints[1] + q2 * ints[2] + q3 * ints[3] + q4 * ints[4]
 }

@@ -19,7 +19,7 @@
 //! Sign: the kernel here is Landahl's (negative downstream of a lifting element, steady
 //! value `K10 = -1 - x0 / R`); the DLM module flips it to the physical normalwash sense.
 
-use num_complex::Complex64 as c64;
+use super::lanes::{select, splat, C4, F4};
 
 /// Laschka's coefficients of `1 - u / sqrt(1 + u^2) ~ sum a_n e^{-0.372 n u}` (Rodden et al.
 /// 1971 appendix; also Blair 1992, WL-TR-92-3028, p. 89).
@@ -100,7 +100,7 @@ impl Series {
         Series { approx, p, a, m }
     }
 
-    /// `(I1, I2, e^{-i k1 u1}, sqrt(1 + u1^2))` for any real `u1`.
+    /// `(I1, I2, e^{-i k1 u1}, sqrt(1 + u1^2))` for any real `u1`, on four lanes.
     ///
     /// One pass over the exponential terms gives, at `u = |u1|`, the sums of Rodden 1971
     /// eqs. A.4 and A.8, `I0 = sum a_n e^{-p_n u} / (p_n + i k1)` and
@@ -108,21 +108,23 @@ impl Series {
     /// `u = 0` needed by the reflection for `u1 < 0`; then (eqs. A.1, A.6)
     /// `I1 = [1 - u/sqrt(1+u^2) - i k1 I0] e^{-i k1 u}` and
     /// `3 I2 = [(2 + i k1 u)(1 - u/sqrt(1+u^2)) - u/(1+u^2)^{3/2} - i k1 I0 + k1^2 J0] e^{-i k1 u}`.
-    #[inline]
-    pub(crate) fn i1_i2(&self, u1: f64, k1: f64) -> (c64, c64, c64, f64) {
+    #[inline(always)]
+    pub(crate) fn i1_i2(&self, u1: F4, k1: F4) -> (C4, C4, C4, F4) {
         let u = u1.abs();
         let k2 = k1 * k1;
-        let (mut sa, mut sb, mut sc, mut sd, mut z1, mut z2) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+        let zero = F4::ZERO;
+        let (mut sa, mut sb, mut sc, mut sd, mut z1, mut z2) = (zero, zero, zero, zero, zero, zero);
         // e_n = exp(-p_n u) by recurrence: Laschka p_n = n c (powers), Desmarais
         // p_n = 2^n b (squares).
         let mut e = (-self.p[0] * u).exp();
         let q = e;
+        let tiny = splat(1e-200);
         for n in 0..self.m {
             let p = self.p[n];
             let pp = p * p;
-            let inv = 1.0 / (pp + k2);
-            let d = pp - k2;
-            let ai = self.a[n] * inv;
+            let inv = (k2 + pp).recip();
+            let d = splat(pp) - k2;
+            let ai = inv * self.a[n];
             let w = ai * e;
             sa += w * p;
             sb += w;
@@ -137,93 +139,91 @@ impl Series {
             };
             // Flush to zero before the recurrence reaches subnormal numbers (slow on x86);
             // the remaining terms are below 1e-200 relative.
-            if e < 1e-200 {
-                e = 0.0;
-            }
+            e = select(e.simd_lt(tiny), zero, e);
         }
-        let i0 = c64::new(sa, -k1 * sb);
-        let j0 = c64::new(sc + u * sa, -(2.0 * k1 * sd + u * k1 * sb));
-        let s = (1.0 + u * u).sqrt();
+        let i0 = C4::new(sa, -k1 * sb);
+        let j0 = C4::new(sc + u * sa, -(2.0 * k1 * sd + u * k1 * sb));
+        let s = (u * u + 1.0).sqrt();
         // 1 - u / sqrt(1 + u^2), without cancellation for large u.
-        let f = 1.0 / (s * (s + u));
-        let ik1 = c64::new(0.0, k1);
-        let (sn, cs) = (k1 * u).sin_cos();
-        let eiku = c64::new(cs, -sn);
-        let i1 = (f - ik1 * i0) * eiku;
-        let i2 =
-            ((c64::new(2.0, k1 * u)) * f - u / (s * s * s) - ik1 * i0 + k1 * k1 * j0) * eiku / 3.0;
-        if u1 >= 0.0 {
-            (i1, i2, eiku, s)
-        } else {
-            // Real parts at u = 0: I1(0) = 1 - k1^2 sum a/(p^2+k1^2), 3 I2(0) = 2 - k1^2 (...).
-            let r1 = 1.0 - k2 * z1;
-            let r2 = (2.0 - k2 * z1 + k2 * z2) / 3.0;
-            (
-                c64::new(2.0 * r1 - i1.re, i1.im),
-                c64::new(2.0 * r2 - i2.re, i2.im),
-                eiku.conj(),
-                s,
-            )
-        }
+        let f = (s * (s + u)).recip();
+        let ik1 = C4::new(zero, k1);
+        let eiku = C4::cis(-(k1 * u));
+        let i1 = (-(ik1 * i0) + f) * eiku;
+        let i2 = (C4::new(splat(2.0), k1 * u) * f - u / (s * s * s) - ik1 * i0 + j0 * k2)
+            * eiku
+            * (1.0 / 3.0);
+        // Reflection for u1 < 0, with the real parts at u = 0:
+        // I1(0) = 1 - k1^2 sum a/(p^2+k1^2), 3 I2(0) = 2 - k1^2 (...).
+        let neg = u1.simd_lt(zero);
+        let r1 = -(k2 * z1) + 1.0;
+        let r2 = (-(k2 * z1) + k2 * z2 + 2.0) * (1.0 / 3.0);
+        (
+            C4::select(neg, C4::new(r1 * 2.0 - i1.re, i1.im), i1),
+            C4::select(neg, C4::new(r2 * 2.0 - i2.re, i2.im), i2),
+            C4::select(neg, eiku.conj(), eiku),
+            s,
+        )
     }
 }
 
 /// Incremental (oscillatory minus steady) kernel at one point of a doublet line, in
-/// Landahl's sign: `(K1 e^{-i k x0} - K10, K2 e^{-i k x0} - K20)`.
+/// Landahl's sign: `(K1 e^{-i k x0} - K10, K2 e^{-i k x0} - K20)`, on four lanes.
 ///
 /// `x0` is the streamwise distance from the doublet to the receiving point, `r1` the
 /// distance in the `y-z` plane, `k` the dimensional frequency `omega / V` (1/length),
 /// `mach` in `[0, 1)`, `beta2 = 1 - mach^2`, `eikx = e^{-i k x0}` (computed by the caller,
 /// which gets it cheaply by recurrence along the doublet line).
-#[inline]
+#[inline(always)]
 pub(crate) fn kernel_increment(
     series: &Series,
-    x0: f64,
-    r1: f64,
+    x0: F4,
+    r1: F4,
     k: f64,
     mach: f64,
     beta2: f64,
-    eikx: c64,
-) -> (c64, c64) {
-    if r1 <= 1e-12 * x0.abs().max(1e-300) {
-        // On the downstream (or upstream) extension of the doublet: K1 -> -2 (0 upstream).
-        return if x0 > 0.0 {
-            (-2.0 * eikx + 2.0, 4.0 * eikx - 4.0)
-        } else {
-            (c64::new(0.0, 0.0), c64::new(0.0, 0.0))
-        };
-    }
+    eikx: C4,
+) -> (C4, C4) {
+    let zero = F4::ZERO;
+    let downstream = x0.simd_gt(zero);
+    let upstream = x0.simd_lt(zero);
     let r1s = r1 * r1;
-    let rr = (x0 * x0 + beta2 * r1s).sqrt();
-    // u1 = (M R - x0) / (beta^2 r1), written to avoid cancellation when x0 < 0.
-    let u1 = if x0 > 0.0 {
-        // M R - x0 = (M^2 R^2 - x0^2) / (M R + x0) = (M^2 beta^2 r1^2 - beta^2 x0^2) / ...
-        (mach * mach * r1s - x0 * x0) / (mach * rr + x0) / r1
-    } else {
-        (mach * rr - x0) / (beta2 * r1)
-    };
-    let k1 = k * r1;
+    let rr = (x0 * x0 + r1s * beta2).sqrt();
+    // u1 = (M R - x0) / (beta^2 r1); downstream written without cancellation:
+    // M R - x0 = (M^2 R^2 - x0^2) / (M R + x0) = (M^2 beta^2 r1^2 - beta^2 x0^2) / ...
+    let u1 = select(
+        downstream,
+        (r1s * (mach * mach) - x0 * x0) / (rr * mach + x0) / r1,
+        (rr * mach - x0) / (r1 * beta2),
+    );
+    let k1 = r1 * k;
     let (i1, i2, eiku, s) = series.i1_i2(u1, k1);
     let s2 = s * s;
-    let mr = mach * r1 / rr;
+    let mr = r1 * mach / rr;
     let k1_full = -i1 - eiku * (mr / s);
-    let k2_full = 3.0 * i2
-        + c64::new(0.0, k1) * eiku * (mr * mr / s)
+    let k2_full = i2 * 3.0
+        + C4::new(zero, k1) * eiku * (mr * mr / s)
         + eiku * (mr * (s2 * beta2 * r1s / (rr * rr) + 2.0 + mr * u1) / (s2 * s));
-    // Steady parts, K10 = -1 - x0/R written stably for x0 < 0.
-    let one_plus = if x0 < 0.0 {
-        beta2 * r1s / (rr * (rr - x0))
-    } else {
-        1.0 + x0 / rr
-    };
-    let k10 = -1.0 - x0 / rr;
-    let k10 = if x0 < 0.0 { -one_plus } else { k10 };
-    let k20 = 2.0 + x0 / rr * (2.0 + beta2 * r1s / (rr * rr));
-    let k20 = if x0 < 0.0 {
-        // 2 + x0/R (2 + b r^2/R^2) = 2 (1 + x0/R) + x0 b r^2 / R^3
-        2.0 * one_plus + x0 * beta2 * r1s / (rr * rr * rr)
-    } else {
-        k20
-    };
-    (k1_full * eikx - k10, k2_full * eikx - k20)
+    // Steady parts K10 = -1 - x0/R and K20 = 2 + x0/R (2 + b r^2/R^2), upstream written
+    // without cancellation: 1 + x0/R = b r^2 / (R (R - x0)), and
+    // K20 = 2 (1 + x0/R) + x0 b r^2 / R^3.
+    let one_plus = select(upstream, r1s * beta2 / (rr * (rr - x0)), x0 / rr + 1.0);
+    let k10 = -one_plus;
+    let k20 = select(
+        upstream,
+        one_plus * 2.0 + x0 * beta2 * r1s / (rr * rr * rr),
+        x0 / rr * (r1s * beta2 / (rr * rr) + 2.0) + 2.0,
+    );
+    let inc1 = k1_full * eikx - k10;
+    let inc2 = k2_full * eikx - k20;
+    // On the downstream (or upstream) extension of the doublet: K1 -> -2 (0 upstream).
+    let on_line = r1.simd_le(x0.abs().max(splat(1e-300)) * 1e-12);
+    if !on_line.any() {
+        return (inc1, inc2);
+    }
+    let line1 = C4::select(downstream, eikx * splat(-2.0) + splat(2.0), C4::ZERO);
+    let line2 = C4::select(downstream, eikx * splat(4.0) - splat(4.0), C4::ZERO);
+    (
+        C4::select(on_line, line1, inc1),
+        C4::select(on_line, line2, inc2),
+    )
 }

@@ -19,6 +19,8 @@ mod error;
 pub mod geometry;
 mod integrate;
 mod kernel;
+mod lanes;
+mod mirror;
 pub mod spline;
 mod vlm;
 

@@ -15,6 +15,16 @@ fn max_dev(a: &[c64], b: &[c64]) -> f64 {
         / peak
 }
 
+/// Largest entry difference over the largest entry.
+fn mat_dev(a: &faer::Mat<c64>, b: &faer::Mat<c64>) -> f64 {
+    let flat = |m: &faer::Mat<c64>| -> Vec<c64> {
+        (0..m.ncols())
+            .flat_map(|j| (0..m.nrows()).map(move |i| m[(i, j)]))
+            .collect()
+    };
+    max_dev(&flat(a), &flat(b))
+}
+
 fn check_xz(right: &[BoxGeometry], kernel: Kernel, mach: f64, k: f64) {
     let b = 0.5;
     let left = mirror_y(right);
@@ -25,7 +35,7 @@ fn check_xz(right: &[BoxGeometry], kernel: Kernel, mach: f64, k: f64) {
         symmetry,
         reference_semichord: b,
     };
-    let q_full = DlmGeometry::new(&full, mach, &settings(Symmetry::NONE))
+    let q_full = DlmGeometry::without_mirror_split(&full, mach, &settings(Symmetry::NONE))
         .unwrap()
         .aic(k)
         .unwrap();
@@ -88,7 +98,7 @@ fn ground_effect_half_model_xy_equals_full_model() {
         symmetry,
         reference_semichord: b,
     };
-    let q_full = DlmGeometry::new(&full, mach, &s(Symmetry::NONE))
+    let q_full = DlmGeometry::without_mirror_split(&full, mach, &s(Symmetry::NONE))
         .unwrap()
         .aic(k)
         .unwrap();
@@ -131,4 +141,67 @@ fn ground_effect_half_model_xy_equals_full_model() {
     .aic(0.0)
     .unwrap();
     assert!(lift(&ground, &upper) > 1.05 * lift(&free, &upper));
+}
+
+#[test]
+fn mirror_split_of_a_full_model_equals_the_whole_solution() {
+    // A full model whose boxes are mirror pairs is solved as its SYMXZ = +1 and -1 halves
+    // (dlm.rs, mirror.rs); the reference is the same full model solved whole. Cases: the
+    // left half as the mirror image (normals mirrored), the left half defined the other way
+    // round (normals opposite, sign -1), and a non-planar wing with a fin.
+    let wing = panel([0.0, 0.0, 0.0], 1.0, [0.6, 2.0, 0.0], 0.5, 4, 6);
+    let mut fin = panel([0.0, 0.0, 0.0], 1.0, [0.2, 1.8, 0.3], 0.8, 3, 5);
+    fin.extend(panel([0.2, 1.8, 0.3], 0.8, [0.4, 1.9, 0.9], 0.5, 3, 3));
+    let reversed: Vec<BoxGeometry> = wing
+        .iter()
+        .map(|b| {
+            let m = |p: [f64; 3]| [p[0], -p[1], p[2]];
+            let [p1, p2, p3, p4] = b.corners;
+            BoxGeometry::new(b.id, 0, [m(p1), m(p2), m(p3), m(p4)]).unwrap()
+        })
+        .collect();
+    let cases = [
+        ("mirrored", [mirror_y(&wing), wing.clone()].concat()),
+        ("reversed", [reversed, wing.clone()].concat()),
+        ("fin", [fin.clone(), mirror_y(&fin)].concat()),
+    ];
+    for (name, full) in &cases {
+        for kernel in [Kernel::Quartic, Kernel::Parabolic] {
+            let settings = DlmSettings {
+                kernel,
+                symmetry: Symmetry::NONE,
+                reference_semichord: 0.5,
+            };
+            let split = DlmGeometry::new(full, 0.6, &settings).unwrap();
+            let whole = DlmGeometry::without_mirror_split(full, 0.6, &settings).unwrap();
+            assert!(
+                split.is_mirror_split() && !whole.is_mirror_split(),
+                "{name}"
+            );
+            for k in [0.0, 0.4, 1.5] {
+                let dev = mat_dev(&split.aic(k).unwrap(), &whole.aic(k).unwrap());
+                assert!(dev < 1e-12, "{name} {kernel:?} k={k}: AIC {dev:e}");
+                let dev = mat_dev(&split.normalwash(k).unwrap(), &whole.normalwash(k).unwrap());
+                assert!(dev < 1e-12, "{name} {kernel:?} k={k}: D {dev:e}");
+            }
+            let (s, w) = (split.steady_normalwash(), whole.steady_normalwash());
+            let to_c = |m: &faer::Mat<f64>| {
+                faer::Mat::from_fn(m.nrows(), m.ncols(), |i, j| c64::new(m[(i, j)], 0.0))
+            };
+            assert!(mat_dev(&to_c(&s), &to_c(&w)) < 1e-13, "{name}: VLM");
+        }
+    }
+    // Not split: one side only, or a box across the plane y = 0.
+    let settings = DlmSettings::default();
+    assert!(!DlmGeometry::new(&wing, 0.5, &settings)
+        .unwrap()
+        .is_mirror_split());
+    let across = panel([0.0, -1.0, 0.0], 1.0, [0.0, 1.0, 0.0], 1.0, 2, 3);
+    assert!(!DlmGeometry::new(&across, 0.5, &settings)
+        .unwrap()
+        .is_mirror_split());
+    let even = panel([0.0, -1.0, 0.0], 1.0, [0.0, 1.0, 0.0], 1.0, 2, 4);
+    assert!(DlmGeometry::new(&even, 0.5, &settings)
+        .unwrap()
+        .is_mirror_split());
 }

@@ -2,8 +2,14 @@
 
 use super::super::integrate::{fit, integrate_shifted, line_integrals};
 use super::super::kernel::{kernel_increment, Approximation, Series};
+use super::super::lanes::{C4, F4};
 use super::super::*;
 use num_complex::Complex64 as c64;
+
+/// The values in lanes (the last one repeated to fill four), for the lane functions.
+fn lanes(v: &[f64]) -> F4 {
+    F4::from([0, 1, 2, 3].map(|l| v[l.min(v.len() - 1)]))
+}
 
 /// Composite Simpson rule on [a, b] with n (even) intervals.
 fn simpson(f: impl Fn(f64) -> c64, a: f64, b: f64, n: usize) -> c64 {
@@ -38,41 +44,45 @@ fn integrals_i1_i2_against_quadrature() {
     // u = tan(theta) (smooth, finite interval).
     for approx in [Approximation::Laschka, Approximation::Desmarais] {
         let series = Series::new(approx);
-        for &u1 in &[-8.0, -1.5, -0.2, 0.0, 0.3, 2.0, 10.0] {
+        // Four u1 per call, of both signs in one call (the reflection is chosen by lane).
+        for u1s in [[-8.0, -1.5, -0.2, 0.0], [0.3, 2.0, 10.0, -0.7]] {
             for &k1 in &[0.0, 0.3, 1.0, 3.0] {
-                let th0 = f64::atan(u1);
-                let th1 = std::f64::consts::FRAC_PI_2;
-                let q1 = simpson(
-                    |th| {
-                        let u = th.tan();
-                        c64::from_polar(th.cos(), -k1 * u)
-                    },
-                    th0,
-                    th1 - 1e-9,
-                    200_000,
-                );
-                let q2 = simpson(
-                    |th| {
-                        let u = th.tan();
-                        c64::from_polar(th.cos().powi(3), -k1 * u)
-                    },
-                    th0,
-                    th1 - 1e-9,
-                    200_000,
-                );
-                let (i1, i2, _, _) = series.i1_i2(u1, k1);
-                let tol = match approx {
-                    Approximation::Laschka => 1e-2,
-                    Approximation::Desmarais => 2e-3,
-                };
-                assert!(
-                    (i1 - q1).norm() < tol,
-                    "{approx:?} I1 u1={u1} k1={k1}: {i1} vs {q1}"
-                );
-                assert!(
-                    (i2 - q2).norm() < tol,
-                    "{approx:?} I2 u1={u1} k1={k1}: {i2} vs {q2}"
-                );
+                let (i1, i2, _, _) = series.i1_i2(lanes(&u1s), F4::splat(k1));
+                for (l, &u1) in u1s.iter().enumerate() {
+                    let th0 = f64::atan(u1);
+                    let th1 = std::f64::consts::FRAC_PI_2;
+                    let q1 = simpson(
+                        |th| {
+                            let u = th.tan();
+                            c64::from_polar(th.cos(), -k1 * u)
+                        },
+                        th0,
+                        th1 - 1e-9,
+                        200_000,
+                    );
+                    let q2 = simpson(
+                        |th| {
+                            let u = th.tan();
+                            c64::from_polar(th.cos().powi(3), -k1 * u)
+                        },
+                        th0,
+                        th1 - 1e-9,
+                        200_000,
+                    );
+                    let (i1, i2) = (i1.lane(l), i2.lane(l));
+                    let tol = match approx {
+                        Approximation::Laschka => 1e-2,
+                        Approximation::Desmarais => 2e-3,
+                    };
+                    assert!(
+                        (i1 - q1).norm() < tol,
+                        "{approx:?} I1 u1={u1} k1={k1}: {i1} vs {q1}"
+                    );
+                    assert!(
+                        (i2 - q2).norm() < tol,
+                        "{approx:?} I2 u1={u1} k1={k1}: {i2} vs {q2}"
+                    );
+                }
             }
         }
     }
@@ -85,14 +95,17 @@ fn kernel_increment_vanishes_at_zero_frequency() {
     let series = Series::new(Approximation::Desmarais);
     for &mach in &[0.0, 0.5, 0.9] {
         let beta2 = 1.0 - mach * mach;
-        for &x0 in &[-3.0, -0.2, 0.0, 0.4, 5.0] {
+        for x0s in [[-3.0, -0.2, 0.0, 0.4], [5.0, 0.0, -0.2, 2.0]] {
             for &r1 in &[0.05, 0.7, 4.0] {
+                let one = C4::splat(c64::new(1.0, 0.0));
                 let (a, b) =
-                    kernel_increment(&series, x0, r1, 0.0, mach, beta2, c64::new(1.0, 0.0));
-                assert!(
-                    a.norm() < 1e-12 && b.norm() < 1e-12,
-                    "M={mach} x0={x0} r1={r1}"
-                );
+                    kernel_increment(&series, lanes(&x0s), F4::splat(r1), 0.0, mach, beta2, one);
+                for (l, x0) in x0s.iter().enumerate() {
+                    assert!(
+                        a.lane(l).norm() < 1e-12 && b.lane(l).norm() < 1e-12,
+                        "M={mach} x0={x0} r1={r1}"
+                    );
+                }
             }
         }
     }
@@ -112,8 +125,13 @@ fn line_integrals_against_quadrature() {
     ];
     let poly =
         |eta: f64| c[0] + c[1] * eta + c[2] * eta * eta + c[3] * eta.powi(3) + c[4] * eta.powi(4);
-    for &(y, z) in &[(0.1, 0.3), (1.4, 0.2), (-3.0, 1.5), (0.0, 0.05)] {
-        let ints = line_integrals(y, z, e, false);
+    let points = [(0.1, 0.3), (1.4, 0.2), (-3.0, 1.5), (0.0, 0.05)];
+    let ys = points.map(|p| p.0);
+    let ints = line_integrals(lanes(&ys), lanes(&points.map(|p| p.1)), e, false);
+    let c4 = c.map(C4::splat);
+    let a1 = integrate_shifted(&c4, lanes(&ys), &ints.j);
+    let a2 = integrate_shifted(&c4, lanes(&ys), &ints.g);
+    for (l, &(y, z)) in points.iter().enumerate() {
         let num1 = simpson(
             |eta| poly(eta) / ((y - eta).powi(2) + z * z),
             -e,
@@ -126,8 +144,7 @@ fn line_integrals_against_quadrature() {
             e,
             400_000,
         );
-        let a1 = integrate_shifted(&c, y, &ints.j);
-        let a2 = integrate_shifted(&c, y, &ints.g);
+        let (a1, a2) = (a1.lane(l), a2.lane(l));
         assert!(
             (a1 - num1).norm() < 1e-7 * num1.norm().max(1.0),
             "J y={y} z={z}: {a1} {num1}"
@@ -145,24 +162,23 @@ fn polynomial_fits_are_exact_for_polynomials() {
     let c = [1.0, -2.0, 0.5, 3.0, -1.5];
     let p =
         |eta: f64| c[0] + c[1] * eta + c[2] * eta * eta + c[3] * eta.powi(3) + c[4] * eta.powi(4);
-    let vals: Vec<c64> = [-e, -0.5 * e, 0.0, 0.5 * e, e]
+    let vals: Vec<C4> = [-e, -0.5 * e, 0.0, 0.5 * e, e]
         .iter()
-        .map(|&x| c64::new(p(x), 0.0))
+        .map(|&x| C4::splat(c64::new(p(x), 0.0)))
         .collect();
     let f = fit(&vals, e);
     for m in 0..5 {
-        assert!((f[m].re - c[m]).abs() < 1e-9 * c[m].abs().max(1.0), "c{m}");
+        let f = f[m].lane(0).re;
+        assert!((f - c[m]).abs() < 1e-9 * c[m].abs().max(1.0), "c{m}");
     }
-    let v3: Vec<c64> = [-e, 0.0, e]
+    let v3: Vec<C4> = [-e, 0.0, e]
         .iter()
-        .map(|&x| c64::new(c[0] + c[1] * x + c[2] * x * x, 0.0))
+        .map(|&x| C4::splat(c64::new(c[0] + c[1] * x + c[2] * x * x, 0.0)))
         .collect();
     let f3 = fit(&v3, e);
     for m in 0..3 {
-        assert!(
-            (f3[m].re - c[m]).abs() < 1e-12 * c[m].abs().max(1.0),
-            "c{m}"
-        );
+        let f = f3[m].lane(0).re;
+        assert!((f - c[m]).abs() < 1e-12 * c[m].abs().max(1.0), "c{m}");
     }
 }
 
