@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Side-by-side AIC benchmark: smartase (release, benches/aic.rs) and panelaero (PyPI), the
-# same rectangular wing at Mach 0.5, 200 / 800 / 2000 boxes, one k and 17 k values.
+# same rectangular wing at Mach 0.5, 200 / 800 / 2000 boxes, one k and 17 k values; smartase
+# also with the mirror split off ("direct") and for the pressures of 10 modes ("pressures").
 # Each case runs in its own process under /usr/bin/time -v for the peak memory (max RSS).
 # Usage: bash bench/aic_compare.sh [sizes...]   (default 200 800 2000)
 # Needs: pip install panelaero; /usr/bin/time (Debian package `time`).
@@ -19,7 +20,11 @@ measure() {
 for n in "${sizes[@]}"; do
   for kernel in quartic parabolic; do
     for nk in 1 17; do
-      measure "$bin" --single "$n" "$kernel" "$nk"
+      # The wing is mirror-symmetric: split into halves (default), solved whole as any
+      # non-symmetric layout ("direct"), and the pressures of 10 modes by LU solves.
+      for mode in "" direct pressures; do
+        measure "$bin" --single "$n" "$kernel" "$nk" $mode
+      done
       # panelaero with 17 k only at 200 boxes (it is 17 x the one-k time; 800 and 2000 would take 6 and 12+ min).
       if [[ $nk -eq 1 || $n -le 200 ]]; then
         measure python3 bench/aic_panelaero.py "$n" "$kernel" "$nk"

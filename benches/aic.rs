@@ -5,10 +5,15 @@
 //! symmetric and antisymmetric halves; `direct` solves it whole, the cost of any layout
 //! without that symmetry.
 //!
+//! `pressures` times `DlmGeometry::pressures` for 10 mode columns (LU solves, the generalized
+//! forces' path) instead of the explicit AIC.
+//!
 //! Run: `cargo bench --bench aic` (optionally `-- 200 800` to choose sizes, `-- --single
-//! 2000 quartic 1 [direct]` for one run in a fresh process, as bench/aic_compare.sh does to
-//! measure peak memory per case).
+//! 2000 quartic 1 [direct] [pressures]` for one run in a fresh process, as
+//! bench/aic_compare.sh does to measure peak memory per case).
 
+use faer::Mat;
+use num_complex::Complex64 as c64;
 use smartase::aero::{
     caero1_boxes, equal_divisions, Caero1Panel, DlmGeometry, DlmSettings, Kernel, Symmetry,
 };
@@ -48,8 +53,18 @@ fn peak_rss_mb() -> f64 {
         .map_or(f64::NAN, |kb| kb / 1024.0)
 }
 
+/// Normalwash columns for the `pressures` mode: 10 smooth mode shapes.
+fn mode_columns(boxes: &[smartase::aero::BoxGeometry]) -> Mat<c64> {
+    Mat::from_fn(boxes.len(), 10, |i, c| {
+        let [x, y, _] = boxes[i].collocation;
+        c64::new((c as f64 * y).cos(), 0.3 * c as f64 * x)
+    })
+}
+
 /// `direct`: solve the (mirror-symmetric) wing whole, as any non-symmetric layout is.
-fn run(n: usize, kernel: Kernel, n_k: usize, direct: bool) {
+/// `pressures`: the pressures of 10 modes by LU solves (what a Q_hh needs) instead of the
+/// explicit AIC.
+fn run(n: usize, kernel: Kernel, n_k: usize, direct: bool, pressures: bool) {
     let boxes = wing(n);
     let settings = DlmSettings {
         kernel,
@@ -75,7 +90,11 @@ fn run(n: usize, kernel: Kernel, n_k: usize, direct: bool) {
     let mut check = 0.0;
     for &k in &ks {
         let t = Instant::now();
-        let q = geo.aic(k).unwrap();
+        let q = if pressures {
+            geo.pressures(k, &mode_columns(&boxes)).unwrap()
+        } else {
+            geo.aic(k).unwrap()
+        };
         let dt = t.elapsed().as_secs_f64();
         t_aic += dt;
         if std::env::var_os("AIC_VERBOSE").is_some() {
@@ -84,14 +103,15 @@ fn run(n: usize, kernel: Kernel, n_k: usize, direct: bool) {
         check += q[(0, 0)].re;
     }
     println!(
-        "boxes {:5} kernel {:9} n_k {:2} {}: total {:7.3} s (geometry+VLM {:.3} s, AIC(k) {:.3} s), peak RSS {:.0} MB [check {:.6e}]",
+        "boxes {:5} kernel {:9} n_k {:2} {} {}: total {:7.3} s (geometry+VLM {:.3} s, per k {:.3} s), peak RSS {:.0} MB [check {:.6e}]",
         boxes.len(),
         format!("{kernel:?}"),
         ks.len(),
         if geo.is_mirror_split() { "mirror split" } else { "whole       " },
+        if pressures { "pressures" } else { "AIC      " },
         t_geo + t_aic,
         t_geo,
-        t_aic,
+        t_aic / ks.len() as f64,
         peak_rss_mb(),
         check
     );
@@ -110,12 +130,8 @@ fn main() {
             Kernel::Quartic
         };
         let n_k: usize = args[3].parse().unwrap();
-        run(
-            n,
-            kernel,
-            n_k,
-            args.get(4).map(String::as_str) == Some("direct"),
-        );
+        let flag = |f: &str| args[4..].iter().any(|a| a == f);
+        run(n, kernel, n_k, flag("direct"), flag("pressures"));
         return;
     }
     let sizes: Vec<usize> = if args.is_empty() {
@@ -128,7 +144,7 @@ fn main() {
         for kernel in [Kernel::Quartic, Kernel::Parabolic] {
             for n_k in [1, 17] {
                 for direct in [false, true] {
-                    run(n, kernel, n_k, direct);
+                    run(n, kernel, n_k, direct, false);
                 }
             }
         }

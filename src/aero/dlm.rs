@@ -13,11 +13,12 @@
 //! relative flow through the surface from its negative side (positive angle of attack),
 //! gives `AIC = -D^{-1}`.
 
-use faer::Mat;
+use faer::{ColMut, Mat};
 use num_complex::Complex64 as c64;
 use rayon::prelude::*;
 use std::f64::consts::PI;
 
+use super::factor::{aic_from_normalwash, pressures_from_normalwash};
 use super::geometry::BoxGeometry;
 use super::integrate::{fit, integrate_shifted, line_integrals};
 use super::kernel::{kernel_increment, Approximation, Series};
@@ -208,6 +209,9 @@ enum Split {
 
 /// The receiving points, the sending doublet lines with their symmetry images, and the
 /// steady vortex-lattice normalwash matrix of one set of boxes.
+/// Sign of the XZ images' normalwash `D_1` in each part of a lattice.
+const PART_SIGN: [f64; 2] = [1.0, -1.0];
+
 #[derive(Debug, Clone)]
 struct Lattice {
     mach: f64,
@@ -218,8 +222,9 @@ struct Lattice {
     /// `images` senders per box, box-major.
     senders: Vec<Sender>,
     images: usize,
-    /// 1, or 2 for the halves of a mirror-split model: the normalwash of the boxes and of
-    /// their XZ images kept apart, `D^s = D_0 + D_1` and `D^a = D_0 - D_1`.
+    /// 1, or 2 for the halves of a mirror-split model: with `D_0` the normalwash of the
+    /// boxes and `D_1` that of their XZ images, the parts are `D^s = D_0 + D_1` and
+    /// `D^a = D_0 - D_1` ([`PART_SIGN`]).
     parts: usize,
     /// Steady normalwash factors `D_jj^VLM` (images included), a column of `n` per box
     /// and part, box-major.
@@ -300,8 +305,7 @@ impl DlmGeometry {
         match &self.split {
             Split::Whole(l) => l.steady_normalwash(0),
             Split::Mirror { pairs, halves } => {
-                let (d0, d1) = (halves.steady_normalwash(0), halves.steady_normalwash(1));
-                pairs.assemble(&(&d0 + &d1), &(&d0 - &d1))
+                pairs.assemble(&halves.steady_normalwash(0), &halves.steady_normalwash(1))
             }
         }
     }
@@ -331,6 +335,22 @@ impl DlmGeometry {
                 let q_s = aic_from_normalwash(d_s)?;
                 let q_a = aic_from_normalwash(d_a)?;
                 Ok(pairs.assemble(&q_s, &q_a))
+            }
+        }
+    }
+
+    /// Pressures `Delta Cp = Q_jj(k) w` for the normalwash columns `w` (n x m, the
+    /// conventions of [`DlmGeometry::aic`]) by LU solves, without forming `Q_jj`: a third of
+    /// the work when `m` is small (the modes of a generalized force matrix).
+    pub fn pressures(&self, k: f64, w: &Mat<c64>) -> Result<Mat<c64>, AeroError> {
+        match &self.split {
+            Split::Whole(l) => pressures_from_normalwash(l.normalwash(k)?, w),
+            Split::Mirror { pairs, halves } => {
+                let (d_s, d_a) = halves.symmetric_antisymmetric(k)?;
+                let (w_s, w_a) = pairs.fold(w);
+                let cp_s = pressures_from_normalwash(d_s, &w_s)?;
+                let cp_a = pressures_from_normalwash(d_a, &w_a)?;
+                Ok(pairs.unfold(&cp_s, &cp_a))
             }
         }
     }
@@ -406,13 +426,16 @@ impl Lattice {
             .par_chunks_mut(parts * n)
             .enumerate()
             .for_each(|(j, cols)| {
-                for m in 0..images {
-                    let s = &senders[j * images + m];
-                    let (a, o) = lines[j * images + m];
-                    let col = &mut cols[s.part * n..(s.part + 1) * n];
-                    for (i, r) in receivers.iter().enumerate() {
-                        col[i] += s.factor
+                for (i, r) in receivers.iter().enumerate() {
+                    let mut v = [0.0; 2];
+                    for m in 0..images {
+                        let s = &senders[j * images + m];
+                        let (a, o) = lines[j * images + m];
+                        v[s.part] += s.factor
                             * horseshoe_normalwash(r.p, (-r.sin_g, r.cos_g), a, o, s.chord, beta);
+                    }
+                    for (p, col) in cols.chunks_mut(n).enumerate() {
+                        col[i] = v[0] + PART_SIGN[p] * v[1];
                     }
                 }
             });
@@ -432,25 +455,26 @@ impl Lattice {
         })
     }
 
-    /// The steady normalwash matrix of `part`.
+    /// The steady normalwash matrix of `part` (see [`Lattice::normalwash_parts`]).
     fn steady_normalwash(&self, part: usize) -> Mat<f64> {
         let n = self.n;
         Mat::from_fn(n, n, |i, j| self.d_vlm[(j * self.parts + part) * n + i])
     }
 
-    /// `(D^s, D^a) = (D_0 + D_1, D_0 - D_1)` of a split lattice.
+    /// `(D^s, D^a)` of a split lattice.
     fn symmetric_antisymmetric(&self, k: f64) -> Result<(Mat<c64>, Mat<c64>), AeroError> {
-        let n = self.n;
-        let d = self.normalwash(k)?;
-        let part = |p: usize, j: usize| d.col(2 * j + p);
-        let d_s = Mat::from_fn(n, n, |i, j| part(0, j)[i] + part(1, j)[i]);
-        let d_a = Mat::from_fn(n, n, |i, j| part(0, j)[i] - part(1, j)[i]);
-        Ok((d_s, d_a))
+        let mut d = self.normalwash_parts(k)?;
+        let d_a = d.pop().expect("two parts");
+        Ok((d.pop().expect("two parts"), d_a))
     }
 
-    /// [`DlmGeometry::normalwash`] of these boxes, `n x (parts n)`: column `parts j + p` is
-    /// part `p` of box `j`.
+    /// [`DlmGeometry::normalwash`] of these boxes (not split).
     fn normalwash(&self, k: f64) -> Result<Mat<c64>, AeroError> {
+        Ok(self.normalwash_parts(k)?.remove(0))
+    }
+
+    /// The normalwash matrices `D_0 + D_1` and, when split, `D_0 - D_1`.
+    fn normalwash_parts(&self, k: f64) -> Result<Vec<Mat<c64>>, AeroError> {
         if !(k.is_finite() && k >= 0.0) {
             return Err(AeroError::InvalidReducedFrequency { k });
         }
@@ -470,100 +494,45 @@ impl Lattice {
             .map(|s| c64::from_polar(1.0, k_dim * 0.5 * s.e * s.tan_sweep))
             .collect();
         let parts = self.parts;
-        let mut d = Mat::<c64>::zeros(n, parts * n);
-        d.par_col_chunks_mut(parts)
-            .enumerate()
-            .for_each(|(j, mut cols)| {
-                let vlm = &self.d_vlm[j * parts * n..(j + 1) * parts * n];
-                let range = j * self.images..(j + 1) * self.images;
-                let sends = &self.senders[range.clone()];
-                let rots = &rot[range];
-                for (chunk, r) in self.receiver_lanes.iter().enumerate() {
-                    let i0 = 4 * chunk;
-                    let mut v = [C4::ZERO; 2];
-                    if k_dim > 0.0 {
-                        for (s, &rot) in sends.iter().zip(rots) {
-                            v[s.part] +=
-                                pair_increment(r, s, rot, k_dim, self.mach, beta2, kernel, &series)
-                                    * s.factor;
-                        }
-                    }
-                    for (p, v) in v.iter().enumerate().take(parts) {
-                        for l in 0..4.min(n - i0) {
-                            cols[(i0 + l, p)] = c64::new(vlm[p * n + i0 + l], 0.0) + v.lane(l);
-                        }
+        // Column j of each part.
+        let column = |j: usize, cols: &mut [ColMut<'_, c64>]| {
+            let vlm = &self.d_vlm[j * parts * n..(j + 1) * parts * n];
+            let range = j * self.images..(j + 1) * self.images;
+            let sends = &self.senders[range.clone()];
+            let rots = &rot[range];
+            for (chunk, r) in self.receiver_lanes.iter().enumerate() {
+                let i0 = 4 * chunk;
+                let mut v = [C4::ZERO; 2];
+                if k_dim > 0.0 {
+                    for (s, &rot) in sends.iter().zip(rots) {
+                        v[s.part] +=
+                            pair_increment(r, s, rot, k_dim, self.mach, beta2, kernel, &series)
+                                * s.factor;
                     }
                 }
-            });
+                for (p, col) in cols.iter_mut().enumerate() {
+                    let v = v[0] + v[1] * PART_SIGN[p];
+                    for l in 0..4.min(n - i0) {
+                        col[i0 + l] = c64::new(vlm[p * n + i0 + l], 0.0) + v.lane(l);
+                    }
+                }
+            }
+        };
+        let mut d: Vec<Mat<c64>> = (0..parts).map(|_| Mat::zeros(n, n)).collect();
+        match d.as_mut_slice() {
+            [one] => one
+                .par_col_iter_mut()
+                .enumerate()
+                .for_each(|(j, c)| column(j, &mut [c])),
+            [sym, anti] => sym
+                .par_col_iter_mut()
+                .zip(anti.par_col_iter_mut())
+                .enumerate()
+                .for_each(|(j, (s, a))| column(j, &mut [s, a])),
+            _ => unreachable!("one or two parts"),
+        }
         Ok(d)
     }
-}
-
-/// AIC from a normalwash matrix: `Q_jj = -D_jj^{-1}`, by LU with partial pivoting in place
-/// (faer), then the inverse from the factors (triangular inverses and their product,
-/// `2 n^3` complex multiply-adds in all instead of `8/3 n^3` for solving against `I`). A
-/// non-finite pivot, one below `1e-13` of the largest, or a non-finite result, is reported
-/// as [`AeroError::SingularNormalwash`].
-pub fn aic_from_normalwash(mut d: Mat<c64>) -> Result<Mat<c64>, AeroError> {
-    use faer::dyn_stack::{MemBuffer, MemStack};
-    use faer::linalg::lu::partial_pivoting::factor;
-    use faer::linalg::matmul::triangular::{matmul, BlockStructure};
-    use faer::linalg::triangular_inverse::{invert_unit_lower_triangular, invert_upper_triangular};
-    use faer::Accum;
-    let n = d.nrows();
-    let par = faer::get_global_parallelism();
-    let mut fwd = vec![0usize; n];
-    let mut bwd = vec![0usize; n];
-    let mut mem = MemBuffer::new(factor::lu_in_place_scratch::<usize, c64>(
-        n,
-        n,
-        par,
-        Default::default(),
-    ));
-    let (_, perm) = factor::lu_in_place(
-        d.as_mut(),
-        &mut fwd,
-        &mut bwd,
-        par,
-        MemStack::new(&mut mem),
-        Default::default(),
-    );
-    // A pivot at round-off level of the largest one is a singular matrix (coincident
-    // boxes give exactly dependent rows only in exact arithmetic).
-    let largest = (0..n).map(|i| d[(i, i)].norm()).fold(0.0, f64::max);
-    for i in 0..n {
-        let u = d[(i, i)];
-        if !(u.re.is_finite() && u.im.is_finite()) || u.norm() <= 1e-13 * largest {
-            return Err(AeroError::SingularNormalwash { index: i });
-        }
-    }
-    drop(mem);
-    // faer's `lu::partial_pivoting::inverse`, with the factored matrix's own storage reused
-    // for the product `-U^{-1} L^{-1}` (two n x n complex matrices at the peak, not three).
-    let mut x = Mat::<c64>::zeros(n, n);
-    invert_unit_lower_triangular(x.as_mut(), d.as_ref(), par);
-    invert_upper_triangular(x.as_mut(), d.as_ref(), par);
-    matmul(
-        d.as_mut(),
-        BlockStructure::Rectangular,
-        Accum::Replace,
-        x.as_ref(),
-        BlockStructure::TriangularUpper,
-        x.as_ref(),
-        BlockStructure::UnitTriangularLower,
-        c64::new(-1.0, 0.0),
-        par,
-    );
-    faer::perm::permute_cols(x.as_mut(), d.as_ref(), perm.inverse());
-    for j in 0..n {
-        for i in 0..n {
-            let v = x[(i, j)];
-            if !(v.re.is_finite() && v.im.is_finite()) {
-                return Err(AeroError::SingularNormalwash { index: i });
-            }
-        }
-    }
-    Ok(x)
 }
 
 /// Oscillatory increment `D_rs - D_rs^VLM` of four receiving points and one doublet line,

@@ -100,7 +100,7 @@ impl Series {
         Series { approx, p, a, m }
     }
 
-    /// `(I1, I2, e^{-i k1 u1}, sqrt(1 + u1^2))` for any real `u1`, on four lanes.
+    /// `(I1, I2, e^{-i k1 u1}, 1 / sqrt(1 + u1^2))` for any real `u1`, on four lanes.
     ///
     /// One pass over the exponential terms gives, at `u = |u1|`, the sums of Rodden 1971
     /// eqs. A.4 and A.8, `I0 = sum a_n e^{-p_n u} / (p_n + i k1)` and
@@ -113,26 +113,39 @@ impl Series {
         let u = u1.abs();
         let k2 = k1 * k1;
         let zero = F4::ZERO;
-        let (mut sa, mut sb, mut sc, mut sd, mut z1, mut z2) = (zero, zero, zero, zero, zero, zero);
+        // 1 / (p_n^2 + k1^2) of all terms with one division (Montgomery's batch inversion:
+        // prefix products, one reciprocal, back substitution), the kernel's costliest step
+        // otherwise.
+        let mut inv = [zero; 12];
+        let mut prefix = k2 + self.p[0] * self.p[0];
+        inv[0] = prefix;
+        for n in 1..self.m {
+            prefix *= k2 + self.p[n] * self.p[n];
+            inv[n] = prefix;
+        }
+        let mut r = prefix.recip();
+        for n in (1..self.m).rev() {
+            let v = k2 + self.p[n] * self.p[n];
+            inv[n] = r * inv[n - 1];
+            r *= v;
+        }
+        inv[0] = r;
+        let (mut sa, mut sb, mut sc, mut sd) = (zero, zero, zero, zero);
         // e_n = exp(-p_n u) by recurrence: Laschka p_n = n c (powers), Desmarais
         // p_n = 2^n b (squares).
         let mut e = (-self.p[0] * u).exp();
         let q = e;
         let tiny = splat(1e-200);
         for n in 0..self.m {
-            let p = self.p[n];
-            let pp = p * p;
-            let inv = (k2 + pp).recip();
-            let d = splat(pp) - k2;
-            let ai = inv * self.a[n];
-            let w = ai * e;
-            sa += w * p;
+            let p = splat(self.p[n]);
+            let inv = inv[n];
+            let d = p.mul_add(p, -k2);
+            let w = inv * self.a[n] * e;
+            sa = w.mul_add(p, sa);
             sb += w;
             let w2 = w * inv;
-            sc += w2 * d;
-            sd += w2 * p;
-            z1 += ai;
-            z2 += ai * inv * d;
+            sc = w2.mul_add(d, sc);
+            sd = w2.mul_add(p, sd);
             e = match self.approx {
                 Approximation::Laschka => e * q,
                 Approximation::Desmarais => e * e,
@@ -146,22 +159,34 @@ impl Series {
         let s = (u * u + 1.0).sqrt();
         // 1 - u / sqrt(1 + u^2), without cancellation for large u.
         let f = (s * (s + u)).recip();
+        let inv_s = f * (s + u);
         let ik1 = C4::new(zero, k1);
         let eiku = C4::cis(-(k1 * u));
         let i1 = (-(ik1 * i0) + f) * eiku;
-        let i2 = (C4::new(splat(2.0), k1 * u) * f - u / (s * s * s) - ik1 * i0 + j0 * k2)
+        let i2 = (C4::new(splat(2.0), k1 * u) * f - u * (inv_s * inv_s * inv_s) - ik1 * i0
+            + j0 * k2)
             * eiku
             * (1.0 / 3.0);
         // Reflection for u1 < 0, with the real parts at u = 0:
         // I1(0) = 1 - k1^2 sum a/(p^2+k1^2), 3 I2(0) = 2 - k1^2 (...).
         let neg = u1.simd_lt(zero);
+        if !neg.any() {
+            return (i1, i2, eiku, inv_s);
+        }
+        let (mut z1, mut z2) = (zero, zero);
+        for n in 0..self.m {
+            let p = splat(self.p[n]);
+            let ai = inv[n] * self.a[n];
+            z1 += ai;
+            z2 = (ai * inv[n]).mul_add(p.mul_add(p, -k2), z2);
+        }
         let r1 = -(k2 * z1) + 1.0;
         let r2 = (-(k2 * z1) + k2 * z2 + 2.0) * (1.0 / 3.0);
         (
             C4::select(neg, C4::new(r1 * 2.0 - i1.re, i1.im), i1),
             C4::select(neg, C4::new(r2 * 2.0 - i2.re, i2.im), i2),
             C4::select(neg, eiku.conj(), eiku),
-            s,
+            inv_s,
         )
     }
 }
@@ -188,30 +213,35 @@ pub(crate) fn kernel_increment(
     let upstream = x0.simd_lt(zero);
     let r1s = r1 * r1;
     let rr = (x0 * x0 + r1s * beta2).sqrt();
+    // 1 / r1 and 1 / R with one division.
+    let q = (r1 * rr).recip();
+    let (inv_r1, inv_rr) = (q * rr, q * r1);
     // u1 = (M R - x0) / (beta^2 r1); downstream written without cancellation:
     // M R - x0 = (M^2 R^2 - x0^2) / (M R + x0) = (M^2 beta^2 r1^2 - beta^2 x0^2) / ...
     let u1 = select(
         downstream,
-        (r1s * (mach * mach) - x0 * x0) / (rr * mach + x0) / r1,
-        (rr * mach - x0) / (r1 * beta2),
+        (r1s * (mach * mach) - x0 * x0) / (rr * mach + x0) * inv_r1,
+        (rr * mach - x0) * inv_r1 * (1.0 / beta2),
     );
     let k1 = r1 * k;
-    let (i1, i2, eiku, s) = series.i1_i2(u1, k1);
-    let s2 = s * s;
-    let mr = r1 * mach / rr;
-    let k1_full = -i1 - eiku * (mr / s);
+    let (i1, i2, eiku, inv_s) = series.i1_i2(u1, k1);
+    let inv_s2 = inv_s * inv_s;
+    let mr = r1 * mach * inv_rr;
+    let b_r_r = r1s * beta2 * (inv_rr * inv_rr);
+    let k1_full = -i1 - eiku * (mr * inv_s);
     let k2_full = i2 * 3.0
-        + C4::new(zero, k1) * eiku * (mr * mr / s)
-        + eiku * (mr * (s2 * beta2 * r1s / (rr * rr) + 2.0 + mr * u1) / (s2 * s));
+        + C4::new(zero, k1) * eiku * (mr * mr * inv_s)
+        + eiku * (mr * (b_r_r + (mr * u1 + 2.0) * inv_s2) * inv_s);
     // Steady parts K10 = -1 - x0/R and K20 = 2 + x0/R (2 + b r^2/R^2), upstream written
     // without cancellation: 1 + x0/R = b r^2 / (R (R - x0)), and
     // K20 = 2 (1 + x0/R) + x0 b r^2 / R^3.
-    let one_plus = select(upstream, r1s * beta2 / (rr * (rr - x0)), x0 / rr + 1.0);
+    let x0_r = x0 * inv_rr;
+    let one_plus = select(upstream, r1s * beta2 / (rr * (rr - x0)), x0_r + 1.0);
     let k10 = -one_plus;
     let k20 = select(
         upstream,
-        one_plus * 2.0 + x0 * beta2 * r1s / (rr * rr * rr),
-        x0 / rr * (r1s * beta2 / (rr * rr) + 2.0) + 2.0,
+        one_plus * 2.0 + x0_r * b_r_r,
+        x0_r * (b_r_r + 2.0) + 2.0,
     );
     let inc1 = k1_full * eikx - k10;
     let inc2 = k2_full * eikx - k20;

@@ -12,6 +12,7 @@
 //! indices of `i, j`.
 
 use faer::Mat;
+use num_complex::Complex64 as c64;
 use std::ops::{Add, Mul};
 
 use super::geometry::BoxGeometry;
@@ -81,6 +82,30 @@ impl MirrorPairs {
     /// The boxes of the modelled half (`y > 0`), in the order of the half matrices.
     pub(crate) fn half_boxes(&self, boxes: &[BoxGeometry]) -> Vec<BoxGeometry> {
         self.half.iter().map(|&i| boxes[i].clone()).collect()
+    }
+
+    /// Columns `w` of the full model as their symmetric and antisymmetric half parts,
+    /// `w^s_h = sum sigma_j w_j` and `w^a_h = sum sigma_j epsilon_j w_j` over the pair `h`.
+    pub(crate) fn fold(&self, w: &Mat<c64>) -> (Mat<c64>, Mat<c64>) {
+        let m = w.ncols();
+        let mut w_s = Mat::<c64>::zeros(self.half.len(), m);
+        let mut w_a = Mat::<c64>::zeros(self.half.len(), m);
+        for c in 0..m {
+            for (j, &(h, s, e)) in self.slot.iter().enumerate() {
+                w_s[(h, c)] += w[(j, c)] * s;
+                w_a[(h, c)] += w[(j, c)] * (s * e);
+            }
+        }
+        (w_s, w_a)
+    }
+
+    /// The full-model columns `x_i = sigma_i (y^s_h + epsilon_i y^a_h) / 2` from the half
+    /// results of [`MirrorPairs::fold`]ed columns.
+    pub(crate) fn unfold(&self, y_s: &Mat<c64>, y_a: &Mat<c64>) -> Mat<c64> {
+        Mat::from_fn(self.slot.len(), y_s.ncols(), |i, c| {
+            let (h, s, e) = self.slot[i];
+            (y_s[(h, c)] + y_a[(h, c)] * e) * (0.5 * s)
+        })
     }
 
     /// The full-model matrix from its symmetric and antisymmetric half matrices.

@@ -3,7 +3,7 @@
 //! - [`geometry`]: [`BoxGeometry`] (corners, area, normal, collocation and load points) and
 //!   the CAERO1 panel division [`caero1_boxes`].
 //! - [`dlm`]: [`DlmGeometry`] (built once per Mach number) and the AIC `Q_jj(k)`; the
-//!   one-call [`aic`].
+//!   one-call [`aic`]. `factor`: `Q_jj = -D_jj^{-1}` explicitly, or pressures by LU solves.
 //! - [`spline`]: surface (infinite-plate) and beam splines from structural DOFs to box
 //!   displacement and slope, [`surface_spline`], [`beam_spline`].
 //!
@@ -16,6 +16,7 @@
 pub mod beam_spline;
 pub mod dlm;
 mod error;
+mod factor;
 pub mod geometry;
 mod integrate;
 mod kernel;
@@ -28,7 +29,8 @@ mod vlm;
 mod tests;
 
 pub use beam_spline::{beam_spline, beam_spline_attached, BeamAttachment};
-pub use dlm::{aic, aic_from_normalwash, DlmGeometry, DlmSettings, Kernel, Mirror, Symmetry};
+pub use dlm::{aic, DlmGeometry, DlmSettings, Kernel, Mirror, Symmetry};
 pub use error::AeroError;
+pub use factor::{aic_from_normalwash, pressures_from_normalwash};
 pub use geometry::{boxes_from_corners, caero1_boxes, equal_divisions, BoxGeometry, Caero1Panel};
 pub use spline::{check_surface_points, surface_spline, SplineMatrices};

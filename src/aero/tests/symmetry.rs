@@ -183,6 +183,14 @@ fn mirror_split_of_a_full_model_equals_the_whole_solution() {
                 assert!(dev < 1e-12, "{name} {kernel:?} k={k}: AIC {dev:e}");
                 let dev = mat_dev(&split.normalwash(k).unwrap(), &whole.normalwash(k).unwrap());
                 assert!(dev < 1e-12, "{name} {kernel:?} k={k}: D {dev:e}");
+                // Pressures by LU solves (split and whole) against the explicit AIC.
+                let [heave, pitch] = modes(full, k, 0.5, 0.25);
+                let w = faer::Mat::from_fn(full.len(), 2, |i, c| [heave[i], pitch[i]][c]);
+                let cp = whole.aic(k).unwrap() * &w;
+                for geo in [&split, &whole] {
+                    let dev = mat_dev(&geo.pressures(k, &w).unwrap(), &cp);
+                    assert!(dev < 1e-12, "{name} {kernel:?} k={k}: pressures {dev:e}");
+                }
             }
             let (s, w) = (split.steady_normalwash(), whole.steady_normalwash());
             let to_c = |m: &faer::Mat<f64>| {

@@ -161,7 +161,8 @@ impl GafModel {
         DlmGeometry::new(&self.boxes, mach, &self.settings).map_err(aero_error)
     }
 
-    /// `Q(ik) = z_l(rows)^T diag(A) Q_jj(k) W(cols)` at one reduced frequency.
+    /// `Q(ik) = z_l(rows)^T diag(A) Q_jj(k) W(cols)` at one reduced frequency, the
+    /// pressures by LU solves of `D_jj(k)` (`Q_jj` is not formed).
     pub fn q(
         &self,
         dlm: &DlmGeometry,
@@ -169,24 +170,12 @@ impl GafModel {
         rows: &BoxMotions,
         cols: &BoxMotions,
     ) -> Result<Mat<c64>, Diagnostic> {
-        let aic = dlm.aic(k).map_err(aero_error)?;
-        Ok(self.generalize(&aic, k, rows, cols))
-    }
-
-    /// The generalized forces from an AIC already computed at `k`.
-    pub fn generalize(
-        &self,
-        aic: &Mat<c64>,
-        k: f64,
-        rows: &BoxMotions,
-        cols: &BoxMotions,
-    ) -> Mat<c64> {
         let w = cols.normalwash(k, self.semichord());
-        let cp = aic * &w;
+        let cp = dlm.pressures(k, &w).map_err(aero_error)?;
         let za = Mat::from_fn(self.boxes.len(), rows.ncols(), |j, r| {
             c64::new(rows.z_load[(j, r)] * self.boxes[j].area, 0.0)
         });
-        za.transpose() * cp
+        Ok(za.transpose() * cp)
     }
 }
 
