@@ -3,7 +3,10 @@
 //! - [`geometry`]: [`BoxGeometry`] (corners, area, normal, collocation and load points) and
 //!   the CAERO1 panel division [`caero1_boxes`].
 //! - [`dlm`]: [`DlmGeometry`] (built once per Mach number) and the AIC `Q_jj(k)`; the
-//!   one-call [`aic`]. `factor`: `Q_jj = -D_jj^{-1}` explicitly, or pressures by LU solves.
+//!   one-call [`aic`]. Inside: `lattice` (receivers, doublet lines, VLM and the oscillatory
+//!   increment), `kernel` and `integrate` (the kernel and its spanwise integral on the SIMD
+//!   lanes of `lanes`), `mirror` (mirror-symmetric full models as two halves), `factor`
+//!   (`Q_jj = -D_jj^{-1}` explicitly, or pressures by LU solves).
 //! - [`spline`]: surface (infinite-plate) and beam splines from structural DOFs to box
 //!   displacement and slope, [`surface_spline`], [`beam_spline`].
 //!
@@ -21,6 +24,7 @@ pub mod geometry;
 mod integrate;
 mod kernel;
 mod lanes;
+mod lattice;
 mod mirror;
 pub mod spline;
 mod vlm;
