@@ -39,25 +39,13 @@ fn wing(n: usize) -> Vec<smartase::aero::BoxGeometry> {
     caero1_boxes(1, &p, &equal_divisions(nc), &equal_divisions(ns)).unwrap()
 }
 
-fn rss_mb() -> f64 {
+/// A memory figure of this process from /proc/self/status (Linux), in MB: `VmRSS` now, or
+/// `VmHWM` the peak.
+fn status_mb(key: &str) -> f64 {
     std::fs::read_to_string("/proc/self/status")
         .ok()
         .and_then(|s| {
-            s.lines().find(|l| l.starts_with("VmRSS:")).and_then(|l| {
-                l.split_whitespace()
-                    .nth(1)
-                    .and_then(|v| v.parse::<f64>().ok())
-            })
-        })
-        .map_or(f64::NAN, |kb| kb / 1024.0)
-}
-
-fn peak_rss_mb() -> f64 {
-    // VmHWM of this process (Linux).
-    std::fs::read_to_string("/proc/self/status")
-        .ok()
-        .and_then(|s| {
-            s.lines().find(|l| l.starts_with("VmHWM:")).and_then(|l| {
+            s.lines().find(|l| l.starts_with(key)).and_then(|l| {
                 l.split_whitespace()
                     .nth(1)
                     .and_then(|v| v.parse::<f64>().ok())
@@ -111,7 +99,10 @@ fn run(n: usize, kernel: Kernel, n_k: usize, direct: bool, pressures: bool) {
         let dt = t.elapsed().as_secs_f64();
         t_aic += dt;
         if std::env::var_os("AIC_VERBOSE").is_some() {
-            println!("  k = {k:.4}: AIC {dt:.3} s, RSS {:.0} MB", rss_mb());
+            println!(
+                "  k = {k:.4}: AIC {dt:.3} s, RSS {:.0} MB",
+                status_mb("VmRSS:")
+            );
         }
         check += q[(0, 0)].re;
     }
@@ -125,7 +116,7 @@ fn run(n: usize, kernel: Kernel, n_k: usize, direct: bool, pressures: bool) {
         t_geo + t_aic,
         t_geo,
         t_aic / ks.len() as f64,
-        peak_rss_mb(),
+        status_mb("VmHWM:"),
         check
     );
 }
