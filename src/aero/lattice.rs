@@ -51,7 +51,7 @@ impl ReceiverLanes {
     }
 }
 
-/// Sending doublet line (a box or one of its images), contributing to column `col`.
+/// Sending doublet line: a box or one of its images, in the column of that box.
 #[derive(Debug, Clone, Copy)]
 struct Sender {
     factor: f64,
