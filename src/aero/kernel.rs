@@ -90,6 +90,8 @@ impl Approximation {
 pub(crate) struct Series {
     approx: Approximation,
     p: [f64; 12],
+    /// `p_n^2`.
+    pp: [f64; 12],
     a: [f64; 12],
     m: usize,
 }
@@ -97,7 +99,14 @@ pub(crate) struct Series {
 impl Series {
     pub(crate) fn new(approx: Approximation) -> Self {
         let (p, a, m) = approx.terms();
-        Series { approx, p, a, m }
+        let pp = p.map(|p| p * p);
+        Series {
+            approx,
+            p,
+            pp,
+            a,
+            m,
+        }
     }
 
     /// `(I1, I2, e^{-i k1 u1}, 1 / sqrt(1 + u1^2))` for any real `u1`, on four lanes.
@@ -116,18 +125,18 @@ impl Series {
         // 1 / (p_n^2 + k1^2) of all terms with one division (Montgomery's batch inversion:
         // prefix products, one reciprocal, back substitution), the kernel's costliest step
         // otherwise.
+        let v = self.pp.map(|pp| k2 + pp);
         let mut inv = [zero; 12];
-        let mut prefix = k2 + self.p[0] * self.p[0];
+        let mut prefix = v[0];
         inv[0] = prefix;
         for n in 1..self.m {
-            prefix *= k2 + self.p[n] * self.p[n];
+            prefix *= v[n];
             inv[n] = prefix;
         }
         let mut r = prefix.recip();
         for n in (1..self.m).rev() {
-            let v = k2 + self.p[n] * self.p[n];
             inv[n] = r * inv[n - 1];
-            r *= v;
+            r *= v[n];
         }
         inv[0] = r;
         let (mut sa, mut sb, mut sc, mut sd) = (zero, zero, zero, zero);

@@ -62,10 +62,17 @@ impl C4 {
         C4::new(select(mask, a.re, b.re), select(mask, a.im, b.im))
     }
 
-    /// Lane `l` as a complex number.
+    /// The four lanes as complex numbers.
     #[inline(always)]
+    pub(crate) fn to_array(self) -> [c64; 4] {
+        let (re, im) = (self.re.to_array(), self.im.to_array());
+        [0, 1, 2, 3].map(|l| c64::new(re[l], im[l]))
+    }
+
+    /// Lane `l` as a complex number.
+    #[cfg(test)]
     pub(crate) fn lane(self, l: usize) -> c64 {
-        c64::new(self.re.to_array()[l], self.im.to_array()[l])
+        self.to_array()[l]
     }
 }
 

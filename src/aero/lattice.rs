@@ -267,9 +267,9 @@ impl Lattice {
                     }
                 }
                 for (p, col) in cols.iter_mut().enumerate() {
-                    let v = v[0] + v[1] * PART_SIGN[p];
-                    for l in 0..4.min(n - i0) {
-                        col[i0 + l] = c64::new(vlm[p * n + i0 + l], 0.0) + v.lane(l);
+                    let v = (v[0] + v[1] * PART_SIGN[p]).to_array();
+                    for (l, v) in v.iter().enumerate().take(n - i0) {
+                        col[i0 + l] = c64::new(vlm[p * n + i0 + l], 0.0) + v;
                     }
                 }
             }
