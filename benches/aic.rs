@@ -89,13 +89,17 @@ fn run(n: usize, kernel: Kernel, n_k: usize, direct: bool, pressures: bool) {
     let t_geo = t0.elapsed().as_secs_f64();
     let mut t_aic = 0.0;
     let mut check = 0.0;
-    for &k in &ks {
+    if pressures {
+        // All k in one call, as the generalized forces of a Mach number are made.
+        let w: Vec<Mat<c64>> = ks.iter().map(|_| mode_columns(&boxes)).collect();
         let t = Instant::now();
-        let q = if pressures {
-            geo.pressures(k, &mode_columns(&boxes)).unwrap()
-        } else {
-            geo.aic(k).unwrap()
-        };
+        let cp = geo.pressures_many(&ks, &w).unwrap();
+        t_aic = t.elapsed().as_secs_f64();
+        check = cp.iter().map(|cp| cp[(0, 0)].re).sum();
+    }
+    for &k in ks.iter().filter(|_| !pressures) {
+        let t = Instant::now();
+        let q = geo.aic(k).unwrap();
         let dt = t.elapsed().as_secs_f64();
         t_aic += dt;
         if std::env::var_os("AIC_VERBOSE").is_some() {

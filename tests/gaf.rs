@@ -89,10 +89,7 @@ fn goland_qhh_matches_the_panelaero_reference() {
         .iter()
         .map(|k| k.as_f64().unwrap())
         .collect();
-    let ours: Vec<Mat<c64>> = ks
-        .iter()
-        .map(|&k| gm.q(&dlm, k, &motion, &motion).unwrap())
-        .collect();
+    let ours: Vec<Mat<c64>> = gm.q(&dlm, &ks, &motion, &motion).unwrap();
     let refs: Vec<Mat<c64>> = (0..ks.len())
         .map(|i| {
             let (re, im) = (&r["q_hh"]["real"][i], &r["q_hh"]["imag"][i]);
@@ -179,7 +176,10 @@ fn plate_wing_surface_spline_matches_numpy_ips_and_panelaero() {
     let mut worst: f64 = 0.0;
     for t in r["tables"].as_array().unwrap() {
         let (mach, k) = (t["mach"].as_f64().unwrap(), t["k"].as_f64().unwrap());
-        let q = gm.q(&gm.dlm(mach).unwrap(), k, &motion, &motion).unwrap();
+        let q = gm
+            .q(&gm.dlm(mach).unwrap(), &[k], &motion, &motion)
+            .unwrap()
+            .remove(0);
         let d = rel_diff(&q, &table(t, "q_re", "q_im"));
         worst = worst.max(d);
         assert!(d < 5e-3, "Mach {mach} k {k}: {d:.2e}");
@@ -208,11 +208,11 @@ fn cleaned_modes_eq_22_equal_the_direct_computation() {
     // Control-like columns: two further shapes.
     let extra = gm.motion(&t3_shapes(&m, &g, &[&|x, y| x * x * y, &|_, y| y.powi(3)]));
     for k in [0.0, 0.5] {
-        let q_ii = gm.q(&dlm, k, &mi, &mi).unwrap();
-        let direct = gm.q(&dlm, k, &mh, &mh).unwrap();
+        let q_ii = gm.q(&dlm, &[k], &mi, &mi).unwrap().remove(0);
+        let direct = gm.q(&dlm, &[k], &mh, &mh).unwrap().remove(0);
         assert!(rel_diff(&gaf::cleaned_q(&q_ii, &psi), &direct) < 1e-12);
-        let q_ic = gm.q(&dlm, k, &mi, &extra).unwrap();
-        let direct_c = gm.q(&dlm, k, &mh, &extra).unwrap();
+        let q_ic = gm.q(&dlm, &[k], &mi, &extra).unwrap().remove(0);
+        let direct_c = gm.q(&dlm, &[k], &mh, &extra).unwrap().remove(0);
         assert!(rel_diff(&gaf::cleaned_columns(&q_ic, &psi), &direct_c) < 1e-12);
     }
 }
@@ -246,8 +246,8 @@ fn aesurf_column_equals_the_rigid_rotation_as_a_structural_shape() {
     let rows = shape.concat(&surf);
     let dlm = gm.dlm(0.55).unwrap();
     for k in [0.0, 0.3, 1.0] {
-        let q_shape = gm.q(&dlm, k, &rows, &shape).unwrap();
-        let q_surf = gm.q(&dlm, k, &rows, &surf).unwrap();
+        let q_shape = gm.q(&dlm, &[k], &rows, &shape).unwrap().remove(0);
+        let q_surf = gm.q(&dlm, &[k], &rows, &surf).unwrap().remove(0);
         let col = Mat::from_fn(rows.ncols(), 1, |i, _| q_surf[(i, c)]);
         let d = rel_diff(&q_shape, &col);
         assert!(d < 1e-8, "k {k}: {d:.2e}");

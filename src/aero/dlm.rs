@@ -212,13 +212,8 @@ impl DlmGeometry {
     /// normals) by `Delta Cp` on the boxes, at reduced frequency `k = omega b / V`
     /// (time dependence `e^{i omega t}`). At `k = 0` it is the vortex lattice exactly.
     pub fn normalwash(&self, k: f64) -> Result<Mat<c64>, AeroError> {
-        match &self.split {
-            Split::Whole(l) => l.normalwash(k),
-            Split::Mirror { pairs, halves } => {
-                let (d_s, d_a) = halves.symmetric_antisymmetric(k)?;
-                Ok(pairs.assemble(&d_s, &d_a))
-            }
-        }
+        let mut d = self.each_normalwash(&[k], |_, parts| self.assembled(parts, Ok))?;
+        Ok(d.remove(0))
     }
 
     /// Aerodynamic influence coefficients `Q_jj(k) = -D_jj(k)^{-1}` (n x n, complex):
@@ -226,36 +221,90 @@ impl DlmGeometry {
     /// negative side of its normal (positive angle of attack) and `Delta Cp` positive for a
     /// force along the normal. `k = omega b / V`, time dependence `e^{i omega t}`.
     pub fn aic(&self, k: f64) -> Result<Mat<c64>, AeroError> {
-        match &self.split {
-            Split::Whole(l) => aic_from_normalwash(l.normalwash(k)?),
-            Split::Mirror { pairs, halves } => {
-                let (d_s, d_a) = halves.symmetric_antisymmetric(k)?;
-                let q_s = aic_from_normalwash(d_s)?;
-                let q_a = aic_from_normalwash(d_a)?;
-                Ok(pairs.assemble(&q_s, &q_a))
-            }
-        }
+        Ok(self.aic_many(&[k])?.remove(0))
+    }
+
+    /// [`DlmGeometry::aic`] at several reduced frequencies, the kernel's
+    /// frequency-independent work shared between them.
+    pub fn aic_many(&self, ks: &[f64]) -> Result<Vec<Mat<c64>>, AeroError> {
+        self.each_normalwash(ks, |_, parts| self.assembled(parts, aic_from_normalwash))
     }
 
     /// Pressures `Delta Cp = Q_jj(k) w` for the normalwash columns `w` (n x m, the
     /// conventions of [`DlmGeometry::aic`]) by LU solves, without forming `Q_jj`: a third of
     /// the work when `m` is small (the modes of a generalized force matrix).
     pub fn pressures(&self, k: f64, w: &Mat<c64>) -> Result<Mat<c64>, AeroError> {
-        match &self.split {
-            Split::Whole(l) => pressures_from_normalwash(l.normalwash(k)?, w),
-            Split::Mirror { pairs, halves } => {
-                let (d_s, d_a) = halves.symmetric_antisymmetric(k)?;
-                let (w_s, w_a) = pairs.fold(w);
-                let cp_s = pressures_from_normalwash(d_s, &w_s)?;
+        Ok(self
+            .pressures_many(&[k], std::slice::from_ref(w))?
+            .remove(0))
+    }
+
+    /// [`DlmGeometry::pressures`] at several reduced frequencies, `w[i]` the normalwash
+    /// columns at `ks[i]`, the kernel's frequency-independent work shared between them.
+    ///
+    /// # Panics
+    /// If `ks` and `w` differ in length.
+    pub fn pressures_many(&self, ks: &[f64], w: &[Mat<c64>]) -> Result<Vec<Mat<c64>>, AeroError> {
+        assert_eq!(
+            ks.len(),
+            w.len(),
+            "one normalwash matrix per reduced frequency"
+        );
+        self.each_normalwash(ks, |i, mut parts| match &self.split {
+            Split::Whole(_) => pressures_from_normalwash(parts.remove(0), &w[i]),
+            Split::Mirror { pairs, .. } => {
+                let (w_s, w_a) = pairs.fold(&w[i]);
+                let d_a = parts.pop().expect("two parts");
+                let cp_s = pressures_from_normalwash(parts.remove(0), &w_s)?;
                 let cp_a = pressures_from_normalwash(d_a, &w_a)?;
                 Ok(pairs.unfold(&cp_s, &cp_a))
             }
-        }
+        })
     }
 
-    /// [`DlmGeometry::aic`] for several reduced frequencies, reusing the geometry.
-    pub fn aic_many(&self, ks: &[f64]) -> Result<Vec<Mat<c64>>, AeroError> {
-        ks.iter().map(|&k| self.aic(k)).collect()
+    /// `each(i, parts)` for every `ks[i]`, in order, with `parts` the normalwash matrix `[D]`
+    /// of a whole model or `[D^s, D^a]` of a mirror-split one. The normalwash matrices are
+    /// made in batches of reduced frequencies (as many as fit the lattice's memory budget),
+    /// each batch sharing the kernel's frequency-independent work.
+    fn each_normalwash<T>(
+        &self,
+        ks: &[f64],
+        mut each: impl FnMut(usize, Vec<Mat<c64>>) -> Result<T, AeroError>,
+    ) -> Result<Vec<T>, AeroError> {
+        let lattice = match &self.split {
+            Split::Whole(l) => l,
+            Split::Mirror { halves, .. } => halves,
+        };
+        let batches = ks.len().div_ceil(lattice.batch_len());
+        let mut out = Vec::with_capacity(ks.len());
+        for b in 0..batches {
+            let (lo, hi) = (b * ks.len() / batches, (b + 1) * ks.len() / batches);
+            for (i, parts) in lattice
+                .normalwash_parts(&ks[lo..hi])?
+                .into_iter()
+                .enumerate()
+            {
+                out.push(each(lo + i, parts)?);
+            }
+        }
+        Ok(out)
+    }
+
+    /// `solve` applied to each normalwash part and the results put together: the one part of
+    /// a whole model, or the symmetric and antisymmetric halves of a mirror-split one.
+    fn assembled(
+        &self,
+        parts: Vec<Mat<c64>>,
+        solve: impl Fn(Mat<c64>) -> Result<Mat<c64>, AeroError>,
+    ) -> Result<Mat<c64>, AeroError> {
+        let mut solved = parts
+            .into_iter()
+            .map(solve)
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(match &self.split {
+            Split::Whole(_) => solved.remove(0),
+            Split::Mirror { pairs, .. } => pairs.assemble(&solved[0], &solved[1]),
+        })
     }
 }
 

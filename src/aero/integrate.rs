@@ -16,7 +16,7 @@
 //! finite part while `|2 e z / (y^2 + z^2 - e^2)| <= 0.3`; the quartic method (Rodden
 //! 1998, eqs. 22-25) keeps the full value including the `pi / |z|` term.
 
-use super::lanes::{select, splat, C4, F4};
+use super::lanes::{select, splat, F4};
 
 /// Spanwise integrals of one (receiving point, doublet line) pair, on four lanes.
 #[derive(Debug, Clone, Copy)]
@@ -74,44 +74,46 @@ pub(crate) fn line_integrals(
     }
 }
 
-/// Coefficients `c_0 .. c_4` of `sum c_m eta^m` through values at `eta = -e, 0, e` (three
-/// values: parabola, Rodden 1971 eqs. 28-30) or `-e, -e/2, 0, e/2, e` (five values:
-/// quartic, Rodden 1998 eqs. 15-19).
+/// Weights `w_s` of the values at the stations (`eta = -e, 0, e` for `N = 3`, the
+/// parabola of Rodden 1971 eqs. 28-30; `-e, -e/2, 0, e/2, e` for `N = 5`, the quartic of
+/// Rodden 1998 eqs. 15-19) such that `sum_s w_s P(eta_s) = int_{-e}^{e} P(eta) / (...)` for
+/// the polynomial `P` through those values, given the integrals `ints` in `t = eta - ybar`.
+///
+/// The moments `v_m = int eta^m / (...)` follow from `ints` by the binomial theorem
+/// (`eta = t + ybar`); the weights are the fit's coefficient formulas transposed onto them.
+/// They do not depend on the reduced frequency.
 #[inline(always)]
-pub(crate) fn fit(values: &[C4], e: f64) -> [C4; 5] {
-    let z = C4::ZERO;
-    match values {
-        [pm, p0, pp] => [
-            *p0,
-            (*pp - *pm) * (1.0 / (2.0 * e)),
-            (*pm - *p0 * 2.0 + *pp) * (1.0 / (2.0 * e * e)),
-            z,
-            z,
-        ],
-        [pm, pmh, p0, pph, pp] => {
+pub(crate) fn station_weights<const N: usize>(ints: &[F4; 5], ybar: F4, e: f64) -> [F4; N] {
+    let y = ybar;
+    let y2 = y * y;
+    let [i0, i1, i2, i3, i4] = *ints;
+    let v0 = i0;
+    let v1 = i1 + y * i0;
+    let v2 = i2 + y * i1 * 2.0 + y2 * i0;
+    let mut w = [F4::ZERO; N];
+    match N {
+        3 => {
+            let a1 = v1 * (1.0 / (2.0 * e));
+            let a2 = v2 * (1.0 / (2.0 * e * e));
+            w[0] = a2 - a1;
+            w[1] = v0 - a2 * 2.0;
+            w[2] = a1 + a2;
+        }
+        5 => {
+            let v3 = i3 + y * i2 * 3.0 + y2 * i1 * 3.0 + y2 * y * i0;
+            let v4 = i4 + y * i3 * 4.0 + y2 * i2 * 6.0 + y2 * y * i1 * 4.0 + y2 * y2 * i0;
             let e2 = e * e;
-            [
-                *p0,
-                (*pm - *pmh * 8.0 + *pph * 8.0 - *pp) * (1.0 / (6.0 * e)),
-                (*pm - *pmh * 16.0 + *p0 * 30.0 - *pph * 16.0 + *pp) * (-1.0 / (6.0 * e2)),
-                (*pm - *pmh * 2.0 + *pph * 2.0 - *pp) * (-2.0 / (3.0 * e2 * e)),
-                (*pm - *pmh * 4.0 + *p0 * 6.0 - *pph * 4.0 + *pp) * (2.0 / (3.0 * e2 * e2)),
-            ]
+            let a1 = v1 * (1.0 / (6.0 * e));
+            let a2 = v2 * (-1.0 / (6.0 * e2));
+            let a3 = v3 * (-2.0 / (3.0 * e2 * e));
+            let a4 = v4 * (2.0 / (3.0 * e2 * e2));
+            w[0] = a1 + a2 + a3 + a4;
+            w[1] = a1 * -8.0 - a2 * 16.0 - a3 * 2.0 - a4 * 4.0;
+            w[2] = v0 + a2 * 30.0 + a4 * 6.0;
+            w[3] = a1 * 8.0 - a2 * 16.0 + a3 * 2.0 - a4 * 4.0;
+            w[4] = a2 + a4 - a1 - a3;
         }
         _ => unreachable!("three or five stations"),
     }
-}
-
-/// `int_{-e}^{e} sum c_m eta^m / (...)` given the integrals in `t = eta - ybar`: the
-/// polynomial is re-expanded about `ybar` (binomial shift) and dotted with `ints`.
-#[inline(always)]
-pub(crate) fn integrate_shifted(c: &[C4; 5], ybar: F4, ints: &[F4; 5]) -> C4 {
-    let y = ybar;
-    let y2 = y * y;
-    let q0 = c[0] + c[1] * y + c[2] * y2 + c[3] * (y2 * y) + c[4] * (y2 * y2);
-    let q1 = c[1] + c[2] * (y * 2.0) + c[3] * (y2 * 3.0) + c[4] * (y2 * y * 4.0);
-    let q2 = c[2] + c[3] * (y * 3.0) + c[4] * (y2 * 6.0);
-    let q3 = c[3] + c[4] * (y * 4.0);
-    let q4 = c[4];
-    q0 * ints[0] + q1 * ints[1] + q2 * ints[2] + q3 * ints[3] + q4 * ints[4]
+    w
 }

@@ -11,8 +11,8 @@ use std::f64::consts::PI;
 
 use super::dlm::{check_mach, DlmSettings, Kernel};
 use super::geometry::BoxGeometry;
-use super::integrate::{fit, integrate_shifted, line_integrals};
-use super::kernel::{kernel_increment, Approximation, Series};
+use super::integrate::{line_integrals, station_weights};
+use super::kernel::{Approximation, KernelStation, Series};
 use super::lanes::{select, splat, C4, F4};
 use super::vlm::horseshoe_normalwash;
 use super::AeroError;
@@ -214,172 +214,262 @@ impl Lattice {
         Mat::from_fn(n, n, |i, j| self.d_vlm[(j * self.parts + part) * n + i])
     }
 
-    /// `(D^s, D^a)` of a split lattice.
-    pub(super) fn symmetric_antisymmetric(
-        &self,
-        k: f64,
-    ) -> Result<(Mat<c64>, Mat<c64>), AeroError> {
-        let mut d = self.normalwash_parts(k)?;
-        let d_a = d.pop().expect("two parts");
-        Ok((d.pop().expect("two parts"), d_a))
+    /// How many reduced frequencies [`Lattice::normalwash_parts`] takes at once: as many as
+    /// fit their matrices in [`BATCH_BYTES`], at most [`MAX_BATCH`].
+    pub(super) fn batch_len(&self) -> usize {
+        let bytes = self.parts * self.n * self.n * std::mem::size_of::<c64>();
+        (BATCH_BYTES / bytes.max(1)).clamp(1, MAX_BATCH)
     }
 
-    /// [`DlmGeometry::normalwash`] of these boxes (not split).
-    pub(super) fn normalwash(&self, k: f64) -> Result<Mat<c64>, AeroError> {
-        Ok(self.normalwash_parts(k)?.remove(0))
-    }
-
-    /// The normalwash matrices `D_0 + D_1` and, when split, `D_0 - D_1`.
-    fn normalwash_parts(&self, k: f64) -> Result<Vec<Mat<c64>>, AeroError> {
-        if !(k.is_finite() && k >= 0.0) {
+    /// The normalwash matrices at each reduced frequency of `ks` (at most [`MAX_BATCH`]):
+    /// `D_0 + D_1` and, when split, `D_0 - D_1`. The frequency-independent part of every
+    /// (receiver, doublet line) pair is computed once for all of `ks`.
+    pub(super) fn normalwash_parts(&self, ks: &[f64]) -> Result<Vec<Vec<Mat<c64>>>, AeroError> {
+        assert!(
+            ks.len() <= MAX_BATCH,
+            "at most MAX_BATCH reduced frequencies"
+        );
+        if let Some(&k) = ks.iter().find(|k| !(k.is_finite() && **k >= 0.0)) {
             return Err(AeroError::InvalidReducedFrequency { k });
         }
-        let n = self.n;
-        let k_dim = k / self.settings.reference_semichord;
-        let beta2 = 1.0 - self.mach * self.mach;
-        let kernel = self.settings.kernel;
-        let series = Series::new(match kernel {
-            Kernel::Parabolic => Approximation::Laschka,
-            Kernel::Quartic => Approximation::Desmarais,
-        });
-        // Phase factor e^{i k (e/2) tan(sweep)} of each doublet line: e^{-i k x0} at the
-        // spanwise stations follows from its value at the centre by powers of it.
-        let rot: Vec<c64> = self
-            .senders
+        let k_dims: Vec<f64> = ks
             .iter()
-            .map(|s| c64::from_polar(1.0, k_dim * 0.5 * s.e * s.tan_sweep))
+            .map(|k| k / self.settings.reference_semichord)
             .collect();
-        let parts = self.parts;
-        // Column j of each part.
-        let column = |j: usize, cols: &mut [ColMut<'_, c64>]| {
-            let vlm = &self.d_vlm[j * parts * n..(j + 1) * parts * n];
-            let range = j * self.images..(j + 1) * self.images;
-            let sends = &self.senders[range.clone()];
-            let rots = &rot[range];
-            for (chunk, r) in self.receiver_lanes.iter().enumerate() {
-                let i0 = 4 * chunk;
-                let mut v = [C4::ZERO; 2];
-                if k_dim > 0.0 {
-                    for (s, &rot) in sends.iter().zip(rots) {
-                        v[s.part] +=
-                            pair_increment(r, s, rot, k_dim, self.mach, beta2, kernel, &series)
-                                * s.factor;
-                    }
-                }
-                for (p, col) in cols.iter_mut().enumerate() {
-                    let v = (v[0] + v[1] * PART_SIGN[p]).to_array();
-                    for (l, v) in v.iter().enumerate().take(n - i0) {
-                        col[i0 + l] = c64::new(vlm[p * n + i0 + l], 0.0) + v;
+        // Phase factor e^{i k (e/2) tan(sweep)} of each doublet line at each k: e^{-i k x0}
+        // at the spanwise stations follows from its value at the centre by powers of it.
+        let rot: Vec<Vec<c64>> = k_dims
+            .iter()
+            .map(|&k| {
+                self.senders
+                    .iter()
+                    .map(|s| c64::from_polar(1.0, k * 0.5 * s.e * s.tan_sweep))
+                    .collect()
+            })
+            .collect();
+        let freq = Frequencies {
+            k_dims: &k_dims,
+            rot: &rot,
+            series: Series::new(match self.settings.kernel {
+                Kernel::Parabolic => Approximation::Laschka,
+                Kernel::Quartic => Approximation::Desmarais,
+            }),
+        };
+        let n = self.n;
+        let mut d: Vec<Vec<Mat<c64>>> = ks
+            .iter()
+            .map(|_| (0..self.parts).map(|_| Mat::zeros(n, n)).collect())
+            .collect();
+        // Column j of every matrix, k-major then part.
+        let mut columns: Vec<Vec<ColMut<'_, c64>>> = (0..n).map(|_| Vec::new()).collect();
+        for m in d.iter_mut().flatten() {
+            for (j, c) in m.col_iter_mut().enumerate() {
+                columns[j].push(c);
+            }
+        }
+        columns
+            .into_par_iter()
+            .enumerate()
+            .for_each(|(j, mut cols)| match self.settings.kernel {
+                Kernel::Parabolic => self.column::<3>(j, &mut cols, &freq),
+                Kernel::Quartic => self.column::<5>(j, &mut cols, &freq),
+            });
+        Ok(d)
+    }
+
+    /// Column `j` of each normalwash matrix (`cols`, k-major then part), with `N` stations
+    /// per doublet line.
+    fn column<const N: usize>(&self, j: usize, cols: &mut [ColMut<'_, c64>], freq: &Frequencies) {
+        let (n, parts) = (self.n, self.parts);
+        let vlm = &self.d_vlm[j * parts * n..(j + 1) * parts * n];
+        let first = j * self.images;
+        let sends = &self.senders[first..first + self.images];
+        let oscillating = freq.k_dims.iter().any(|&k| k > 0.0);
+        let beta2 = 1.0 - self.mach * self.mach;
+        let mut pair = Pair::<N>::empty();
+        for (chunk, r) in self.receiver_lanes.iter().enumerate() {
+            let i0 = 4 * chunk;
+            let mut v = [[C4::ZERO; 2]; MAX_BATCH];
+            if oscillating {
+                for (m, s) in sends.iter().enumerate() {
+                    pair.prepare(r, s, self.mach, beta2, &freq.series);
+                    for (b, &k) in freq.k_dims.iter().enumerate() {
+                        if k > 0.0 {
+                            v[b][s.part] += pair.increment(&freq.series, k, freq.rot[b][first + m]);
+                        }
                     }
                 }
             }
-        };
-        let mut d: Vec<Mat<c64>> = (0..parts).map(|_| Mat::zeros(n, n)).collect();
-        match d.as_mut_slice() {
-            [one] => one
-                .par_col_iter_mut()
-                .enumerate()
-                .for_each(|(j, c)| column(j, &mut [c])),
-            [sym, anti] => sym
-                .par_col_iter_mut()
-                .zip(anti.par_col_iter_mut())
-                .enumerate()
-                .for_each(|(j, (s, a))| column(j, &mut [s, a])),
-            _ => unreachable!("one or two parts"),
+            for (c, col) in cols.iter_mut().enumerate() {
+                let (b, p) = (c / parts, c % parts);
+                let v = (v[b][0] + v[b][1] * PART_SIGN[p]).to_array();
+                for (l, v) in v.iter().enumerate().take(n - i0) {
+                    col[i0 + l] = c64::new(vlm[p * n + i0 + l], 0.0) + v;
+                }
+            }
         }
-        Ok(d)
     }
 }
 
-/// Oscillatory increment `D_rs - D_rs^VLM` of four receiving points and one doublet line,
-/// `k_dim = omega / V`.
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn pair_increment(
-    r: &ReceiverLanes,
-    s: &Sender,
-    rot: c64,
-    k_dim: f64,
-    mach: f64,
-    beta2: f64,
-    kernel: Kernel,
-    series: &Series,
-) -> C4 {
-    let dx = r.x - s.mid[0];
-    let dy = r.y - s.mid[1];
-    let dz = r.z - s.mid[2];
-    let ybar = dy * s.cos_g + dz * s.sin_g;
-    let zbar = dz * s.cos_g - dy * s.sin_g;
-    let e = s.e;
-    let args = (r, s, rot, k_dim, mach, beta2, kernel, series);
-    let on_edge =
-        zbar.abs().simd_le(splat(1e-3 * e)) & (ybar.abs() - e).abs().simd_le(splat(1e-9 * e));
-    if !on_edge.any() {
-        return pair_increment_at(args, dx, ybar, zbar);
-    }
-    // A coplanar receiving point on the trailing edge line of the doublet line (the
-    // 1 / (y - eta)^2 finite part is infinite there): mean of the two sides, where the
-    // 1 / (y - e) parts cancel, like the vortex lattice's cut-off on a trailing vortex.
-    let d = select(on_edge, splat(1e-6 * e), F4::ZERO);
-    let plus = pair_increment_at(args, dx, ybar + d, zbar);
-    let minus = pair_increment_at(args, dx, ybar - d, zbar);
-    C4::select(on_edge, (plus + minus) * 0.5, plus)
+/// The most reduced frequencies of one [`Lattice::normalwash_parts`] call.
+pub(super) const MAX_BATCH: usize = 8;
+
+/// Memory for the normalwash matrices of one batch of reduced frequencies.
+const BATCH_BYTES: usize = 160 << 20;
+
+/// The reduced frequencies of one batch and what depends on them alone.
+struct Frequencies<'a> {
+    /// `k / b = omega / V`.
+    k_dims: &'a [f64],
+    /// `e^{i k (e/2) tan(sweep)}` per k and sender.
+    rot: &'a [Vec<c64>],
+    series: Series,
 }
 
-type PairArgs<'a> = (
-    &'a ReceiverLanes,
-    &'a Sender,
-    c64,
-    f64,
-    f64,
-    f64,
-    Kernel,
-    &'a Series,
-);
+/// The frequency-independent part of one (four receiving points, doublet line) pair: the
+/// kernel at the `N` stations and their integration weights. A coplanar receiving point
+/// on the trailing edge line of the doublet line (the `1 / (y - eta)^2` finite part is
+/// infinite there) takes the mean of the two sides, where the `1 / (y - e)` parts cancel,
+/// like the vortex lattice's cut-off on a trailing vortex.
+struct Pair<const N: usize> {
+    /// One side, or two.
+    sides: [PairSide<N>; 2],
+    count: usize,
+}
 
-/// [`pair_increment`] at given local coordinates of the receiving points.
-#[inline(always)]
-fn pair_increment_at(args: PairArgs<'_>, dx: F4, ybar: F4, zbar: F4) -> C4 {
-    let (r, s, rot, k_dim, mach, beta2, kernel, series) = args;
-    // Receiving normal relative to the sending one.
-    let cos_rel = r.cos_g * s.cos_g + r.sin_g * s.sin_g;
-    let sin_rel = r.sin_g * s.cos_g - r.cos_g * s.sin_g;
-    let e = s.e;
-    let etas3 = [-e, 0.0, e];
-    let etas5 = [-e, -0.5 * e, 0.0, 0.5 * e, e];
-    // e^{-i k x0} at the stations: x0 = dx - eta tan(sweep).
-    let base = C4::cis(dx * -k_dim);
-    let rot2 = rot * rot;
-    let phase3 = [base * rot2.conj(), base, base * rot2];
-    let phase5 = [
-        base * rot2.conj(),
-        base * rot.conj(),
-        base,
-        base * rot,
-        base * rot2,
-    ];
-    let (etas, phases): (&[f64], &[C4]) = match kernel {
-        Kernel::Parabolic => (&etas3, &phase3),
-        Kernel::Quartic => (&etas5, &phase5),
-    };
-    let mut p1 = [C4::ZERO; 5];
-    let mut p2 = [C4::ZERO; 5];
-    for (m, &eta) in etas.iter().enumerate() {
-        let x0 = dx - eta * s.tan_sweep;
-        let t = ybar - eta;
-        let r1 = (t * t + zbar * zbar).sqrt();
-        let (k1, k2) = kernel_increment(series, x0, r1, k_dim, mach, beta2, phases[m]);
-        p1[m] = -(k1 * cos_rel);
-        p2[m] = -(k2 * (zbar * (zbar * cos_rel - t * sin_rel)));
+impl<const N: usize> Pair<N> {
+    fn empty() -> Self {
+        Pair {
+            sides: [PairSide::empty(), PairSide::empty()],
+            count: 0,
+        }
     }
-    let ne = etas.len();
-    let ints = line_integrals(ybar, zbar, e, kernel == Kernel::Parabolic);
-    let c1 = fit(&p1[..ne], e);
-    let mut sum = integrate_shifted(&c1, ybar, &ints.j);
-    if !ints.coplanar.all() {
-        let c2 = fit(&p2[..ne], e);
-        let planar = integrate_shifted(&c2, ybar, &ints.g);
-        sum += C4::select(ints.coplanar, C4::ZERO, planar);
+
+    /// Prepares the pair of the receivers `r` and the doublet line `s`, in place.
+    #[inline(always)]
+    fn prepare(&mut self, r: &ReceiverLanes, s: &Sender, mach: f64, beta2: f64, series: &Series) {
+        let dx = r.x - s.mid[0];
+        let dy = r.y - s.mid[1];
+        let dz = r.z - s.mid[2];
+        let ybar = dy * s.cos_g + dz * s.sin_g;
+        let zbar = dz * s.cos_g - dy * s.sin_g;
+        let e = s.e;
+        let on_edge =
+            zbar.abs().simd_le(splat(1e-3 * e)) & (ybar.abs() - e).abs().simd_le(splat(1e-9 * e));
+        let args = (r, s, dx, zbar, mach, beta2, series);
+        if !on_edge.any() {
+            self.sides[0].prepare(args, ybar, 1.0);
+            self.count = 1;
+            return;
+        }
+        // In the other lanes both sides are the same point, and their mean its value.
+        let d = select(on_edge, splat(1e-6 * e), F4::ZERO);
+        self.sides[0].prepare(args, ybar + d, 0.5);
+        self.sides[1].prepare(args, ybar - d, 0.5);
+        self.count = 2;
     }
-    sum * (s.chord / (8.0 * PI))
+
+    /// The oscillatory increment `D_rs - D_rs^VLM` at `k = omega / V`, with `rot` the
+    /// sender's phase factor.
+    #[inline(always)]
+    fn increment(&self, series: &Series, k: f64, rot: c64) -> C4 {
+        let mut sum = self.sides[0].increment(series, k, rot);
+        if self.count == 2 {
+            sum += self.sides[1].increment(series, k, rot);
+        }
+        sum
+    }
+}
+
+/// What [`PairSide::prepare`] takes besides the spanwise coordinate: the receivers, the
+/// doublet line, `dx`, `zbar`, the Mach number, `beta^2` and the series.
+type SideArgs<'a> = (&'a ReceiverLanes, &'a Sender, F4, F4, f64, f64, &'a Series);
+
+/// [`Pair`] at one point: the kernel at the stations, and the weights of its `K1` and `K2`
+/// increments (the numerators' `-T1`, `-T2`, the integration weights, `c_s / 8 pi` and the
+/// image factor) whose sum is the pair's increment.
+struct PairSide<const N: usize> {
+    stations: [KernelStation; N],
+    w1: [F4; N],
+    w2: [F4; N],
+    /// Whether any lane is off the plane of the doublet line (the `K2` term is zero in all
+    /// lanes otherwise).
+    nonplanar: bool,
+    dx: F4,
+}
+
+impl<const N: usize> PairSide<N> {
+    fn empty() -> Self {
+        PairSide {
+            stations: [KernelStation::default(); N],
+            w1: [F4::ZERO; N],
+            w2: [F4::ZERO; N],
+            nonplanar: false,
+            dx: F4::ZERO,
+        }
+    }
+
+    /// Prepares the side at the spanwise coordinate `ybar` of the receivers, its weights
+    /// scaled by `scale`, in place.
+    #[inline(always)]
+    fn prepare(&mut self, args: SideArgs<'_>, ybar: F4, scale: f64) {
+        let (r, s, dx, zbar, mach, beta2, series) = args;
+        // Receiving normal relative to the sending one.
+        let cos_rel = r.cos_g * s.cos_g + r.sin_g * s.sin_g;
+        let sin_rel = r.sin_g * s.cos_g - r.cos_g * s.sin_g;
+        let e = s.e;
+        let fractions: &[f64] = if N == 5 {
+            &[-1.0, -0.5, 0.0, 0.5, 1.0]
+        } else {
+            &[-1.0, 0.0, 1.0]
+        };
+        let ints = line_integrals(ybar, zbar, e, N == 3);
+        self.nonplanar = !ints.coplanar.all();
+        self.dx = dx;
+        let wj = station_weights::<N>(&ints.j, ybar, e);
+        let wg = if self.nonplanar {
+            station_weights::<N>(&ints.g, ybar, e)
+        } else {
+            [F4::ZERO; N]
+        };
+        let c = s.chord / (8.0 * PI) * s.factor * scale;
+        for m in 0..N {
+            let eta = fractions[m] * e;
+            let t = ybar - eta;
+            self.w1[m] = -(wj[m] * cos_rel) * c;
+            if self.nonplanar {
+                let t2 = zbar * (zbar * cos_rel - t * sin_rel);
+                self.w2[m] = select(ints.coplanar, F4::ZERO, -(wg[m] * t2) * c);
+            }
+            let r1 = (t * t + zbar * zbar).sqrt();
+            self.stations[m] = KernelStation::new(series, dx - eta * s.tan_sweep, r1, mach, beta2);
+        }
+    }
+
+    #[inline(always)]
+    fn increment(&self, series: &Series, k: f64, rot: c64) -> C4 {
+        if self.nonplanar {
+            self.sum::<true>(series, k, rot)
+        } else {
+            self.sum::<false>(series, k, rot)
+        }
+    }
+
+    /// `sum_m w1_m (K1 e^{-i k x0} - K10)_m + w2_m (K2 e^{-i k x0} - K20)_m`, the phase
+    /// `e^{-i k x0}` at the stations (`x0 = dx - eta tan(sweep)`) by powers of `rot`.
+    #[inline(always)]
+    fn sum<const NONPLANAR: bool>(&self, series: &Series, k: f64, rot: c64) -> C4 {
+        let step = if N == 5 { rot } else { rot * rot };
+        let mut phase = C4::cis(self.dx * -k) * (rot * rot).conj();
+        let mut sum = C4::ZERO;
+        for m in 0..N {
+            let (inc1, inc2) = self.stations[m].increment::<NONPLANAR>(series, k, phase);
+            sum += inc1 * self.w1[m];
+            if NONPLANAR {
+                sum += inc2 * self.w2[m];
+            }
+            phase = phase * step;
+        }
+        sum
+    }
 }

@@ -1,9 +1,10 @@
 //! Unit checks of the building blocks against analytic results and quadrature.
 
-use super::super::integrate::{fit, integrate_shifted, line_integrals};
-use super::super::kernel::{kernel_increment, Approximation, Series};
+use super::super::integrate::{line_integrals, station_weights};
+use super::super::kernel::{Approximation, KernelStation, Series};
 use super::super::lanes::{C4, F4};
 use super::super::*;
+use faer::Mat;
 use num_complex::Complex64 as c64;
 
 /// The values in lanes (the last one repeated to fill four), for the lane functions.
@@ -47,7 +48,7 @@ fn integrals_i1_i2_against_quadrature() {
         // Four u1 per call, of both signs in one call (the reflection is chosen by lane).
         for u1s in [[-8.0, -1.5, -0.2, 0.0], [0.3, 2.0, 10.0, -0.7]] {
             for &k1 in &[0.0, 0.3, 1.0, 3.0] {
-                let (i1, i2, _, _) = series.i1_i2(lanes(&u1s), F4::splat(k1));
+                let (i1, i2, _) = series.i1_i2::<true>(&series.at(lanes(&u1s)), F4::splat(k1));
                 for (l, &u1) in u1s.iter().enumerate() {
                     let th0 = f64::atan(u1);
                     let th1 = std::f64::consts::FRAC_PI_2;
@@ -98,8 +99,8 @@ fn kernel_increment_vanishes_at_zero_frequency() {
         for x0s in [[-3.0, -0.2, 0.0, 0.4], [5.0, 0.0, -0.2, 2.0]] {
             for &r1 in &[0.05, 0.7, 4.0] {
                 let one = C4::splat(c64::new(1.0, 0.0));
-                let (a, b) =
-                    kernel_increment(&series, lanes(&x0s), F4::splat(r1), 0.0, mach, beta2, one);
+                let station = KernelStation::new(&series, lanes(&x0s), F4::splat(r1), mach, beta2);
+                let (a, b) = station.increment::<true>(&series, 0.0, one);
                 for (l, x0) in x0s.iter().enumerate() {
                     assert!(
                         a.lane(l).norm() < 1e-12 && b.lane(l).norm() < 1e-12,
@@ -112,73 +113,59 @@ fn kernel_increment_vanishes_at_zero_frequency() {
 }
 
 #[test]
-fn line_integrals_against_quadrature() {
-    // The closed-form spanwise integrals of a quartic numerator against 1/r^2 and 1/r^4
-    // compared with Simpson quadrature (points off the plane, full value).
+fn station_weights_integrate_polynomials_against_quadrature() {
+    // The weights of the station values give the closed-form spanwise integrals of the
+    // polynomial through them against 1/r^2 and 1/r^4: compared with Simpson quadrature
+    // (points off the plane, full value), a quartic through five stations and a parabola
+    // through three.
     let e = 0.7;
-    let c = [
-        c64::new(0.3, -0.1),
-        c64::new(-0.5, 0.2),
-        c64::new(1.1, 0.4),
-        c64::new(0.2, -0.7),
-        c64::new(-0.6, 0.05),
-    ];
-    let poly =
-        |eta: f64| c[0] + c[1] * eta + c[2] * eta * eta + c[3] * eta.powi(3) + c[4] * eta.powi(4);
+    let c = [0.3, -0.5, 1.1, 0.2, -0.6];
     let points = [(0.1, 0.3), (1.4, 0.2), (-3.0, 1.5), (0.0, 0.05)];
     let ys = points.map(|p| p.0);
     let ints = line_integrals(lanes(&ys), lanes(&points.map(|p| p.1)), e, false);
-    let c4 = c.map(C4::splat);
-    let a1 = integrate_shifted(&c4, lanes(&ys), &ints.j);
-    let a2 = integrate_shifted(&c4, lanes(&ys), &ints.g);
-    for (l, &(y, z)) in points.iter().enumerate() {
-        let num1 = simpson(
-            |eta| poly(eta) / ((y - eta).powi(2) + z * z),
-            -e,
-            e,
-            400_000,
-        );
-        let num2 = simpson(
-            |eta| poly(eta) / ((y - eta).powi(2) + z * z).powi(2),
-            -e,
-            e,
-            400_000,
-        );
-        let (a1, a2) = (a1.lane(l), a2.lane(l));
-        assert!(
-            (a1 - num1).norm() < 1e-7 * num1.norm().max(1.0),
-            "J y={y} z={z}: {a1} {num1}"
-        );
-        assert!(
-            (a2 - num2).norm() < 1e-6 * num2.norm().max(1.0),
-            "G y={y} z={z}: {a2} {num2}"
-        );
-    }
-}
-
-#[test]
-fn polynomial_fits_are_exact_for_polynomials() {
-    let e = 0.37;
-    let c = [1.0, -2.0, 0.5, 3.0, -1.5];
-    let p =
-        |eta: f64| c[0] + c[1] * eta + c[2] * eta * eta + c[3] * eta.powi(3) + c[4] * eta.powi(4);
-    let vals: Vec<C4> = [-e, -0.5 * e, 0.0, 0.5 * e, e]
-        .iter()
-        .map(|&x| C4::splat(c64::new(p(x), 0.0)))
-        .collect();
-    let f = fit(&vals, e);
-    for m in 0..5 {
-        let f = f[m].lane(0).re;
-        assert!((f - c[m]).abs() < 1e-9 * c[m].abs().max(1.0), "c{m}");
-    }
-    let v3: Vec<C4> = [-e, 0.0, e]
-        .iter()
-        .map(|&x| C4::splat(c64::new(c[0] + c[1] * x + c[2] * x * x, 0.0)))
-        .collect();
-    let f3 = fit(&v3, e);
-    for m in 0..3 {
-        let f = f3[m].lane(0).re;
-        assert!((f - c[m]).abs() < 1e-12 * c[m].abs().max(1.0), "c{m}");
+    for degree in [2, 4] {
+        let poly = |eta: f64| (0..=degree).map(|m| c[m] * eta.powi(m as i32)).sum::<f64>();
+        let sum = |w: &[F4], fractions: &[f64]| {
+            w.iter()
+                .zip(fractions)
+                .fold(F4::ZERO, |acc, (&w, &f)| acc + w * poly(f * e))
+        };
+        let weighted = |ints: &[F4; 5]| match degree {
+            2 => sum(
+                &station_weights::<3>(ints, lanes(&ys), e),
+                &[-1.0, 0.0, 1.0],
+            ),
+            _ => sum(
+                &station_weights::<5>(ints, lanes(&ys), e),
+                &[-1.0, -0.5, 0.0, 0.5, 1.0],
+            ),
+        };
+        let (a1, a2) = (weighted(&ints.j), weighted(&ints.g));
+        for (l, &(y, z)) in points.iter().enumerate() {
+            let num1 = simpson(
+                |eta| c64::new(poly(eta) / ((y - eta).powi(2) + z * z), 0.0),
+                -e,
+                e,
+                400_000,
+            )
+            .re;
+            let num2 = simpson(
+                |eta| c64::new(poly(eta) / ((y - eta).powi(2) + z * z).powi(2), 0.0),
+                -e,
+                e,
+                400_000,
+            )
+            .re;
+            let (a1, a2) = (a1.to_array()[l], a2.to_array()[l]);
+            assert!(
+                (a1 - num1).abs() < 1e-7 * num1.abs().max(1.0),
+                "J degree {degree} y={y} z={z}: {a1} {num1}"
+            );
+            assert!(
+                (a2 - num2).abs() < 1e-6 * num2.abs().max(1.0),
+                "G degree {degree} y={y} z={z}: {a2} {num2}"
+            );
+        }
     }
 }
 
@@ -278,26 +265,44 @@ fn coincident_boxes_give_a_singular_normalwash_error() {
 }
 
 #[test]
-fn aic_many_equals_single_calls_and_k0_is_the_vortex_lattice() {
-    let boxes = super::panel([0.0, 0.0, 0.0], 1.0, [0.3, 1.5, 0.0], 0.7, 3, 4);
-    let settings = DlmSettings {
-        kernel: Kernel::Quartic,
-        symmetry: Symmetry::xz(Mirror::Symmetric),
-        reference_semichord: 0.5,
-    };
-    let geo = DlmGeometry::new(&boxes, 0.6, &settings).unwrap();
-    let ks = [0.0, 0.3, 1.2];
-    let many = geo.aic_many(&ks).unwrap();
-    for (q, &k) in many.iter().zip(&ks) {
-        let one = geo.aic(k).unwrap();
-        assert!((q - &one).norm_max() == 0.0);
-    }
-    // k = 0: the normalwash matrix is the steady vortex lattice exactly.
-    let d0 = geo.normalwash(0.0).unwrap();
-    let vlm = geo.steady_normalwash();
-    for i in 0..boxes.len() {
-        for j in 0..boxes.len() {
-            assert_eq!(d0[(i, j)], c64::new(vlm[(i, j)], 0.0));
+fn batched_frequencies_equal_single_calls_and_k0_is_the_vortex_lattice() {
+    // Several k share the kernel's frequency-independent work in batches (at most
+    // MAX_BATCH = 8, so the 11 below take two); each k must come out exactly as when
+    // computed alone. A swept half wing with its XZ image, and a full wing (mirror split).
+    let half = super::panel([0.0, 0.0, 0.0], 1.0, [0.3, 1.5, 0.0], 0.7, 3, 4);
+    let full = super::panel([0.3, -1.5, 0.0], 0.7, [0.3, 1.5, 0.0], 0.7, 2, 6);
+    let ks = [0.0, 0.3, 1.2, 0.05, 2.0, 0.7, 0.0, 1.5, 0.1, 0.9, 3.0];
+    for (boxes, xz) in [(half, Mirror::Symmetric), (full, Mirror::None)] {
+        let settings = DlmSettings {
+            kernel: Kernel::Quartic,
+            symmetry: Symmetry::xz(xz),
+            reference_semichord: 0.5,
+        };
+        let geo = DlmGeometry::new(&boxes, 0.6, &settings).unwrap();
+        assert_eq!(geo.is_mirror_split(), xz == Mirror::None);
+        let many = geo.aic_many(&ks).unwrap();
+        let w: Vec<Mat<c64>> = ks
+            .iter()
+            .map(|&k| Mat::from_fn(boxes.len(), 2, |i, c| c64::new(1.0 + (i * c) as f64, k)))
+            .collect();
+        let cp = geo.pressures_many(&ks, &w).unwrap();
+        for (i, &k) in ks.iter().enumerate() {
+            assert!(
+                (&many[i] - geo.aic(k).unwrap()).norm_max() == 0.0,
+                "AIC k={k}"
+            );
+            assert!(
+                (&cp[i] - geo.pressures(k, &w[i]).unwrap()).norm_max() == 0.0,
+                "Cp k={k}"
+            );
+        }
+        // k = 0: the normalwash matrix is the steady vortex lattice exactly.
+        let d0 = geo.normalwash(0.0).unwrap();
+        let vlm = geo.steady_normalwash();
+        for i in 0..boxes.len() {
+            for j in 0..boxes.len() {
+                assert_eq!(d0[(i, j)], c64::new(vlm[(i, j)], 0.0));
+            }
         }
     }
 }

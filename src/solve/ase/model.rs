@@ -140,10 +140,7 @@ pub fn build(
         cols = cols.concat(&gaf.motion(&phi_ap_g));
     }
     let dlm = gaf.dlm(mach).map_err(|d| vec![d])?;
-    let mut q = Vec::with_capacity(ks.len());
-    for &k in &ks {
-        q.push(gaf.q(&dlm, k, &motion, &cols).map_err(|d| vec![d])?);
-    }
+    let q = gaf.q(&dlm, &ks, &motion, &cols).map_err(|d| vec![d])?;
     let q0 = (ks.first() == Some(&0.0)).then(|| q[0].clone());
 
     // Actuator filters: one per AESURF, and one per piezoelectric input (control modes).

@@ -161,21 +161,25 @@ impl GafModel {
         DlmGeometry::new(&self.boxes, mach, &self.settings).map_err(aero_error)
     }
 
-    /// `Q(ik) = z_l(rows)^T diag(A) Q_jj(k) W(cols)` at one reduced frequency, the
-    /// pressures by LU solves of `D_jj(k)` (`Q_jj` is not formed).
+    /// `Q(ik) = z_l(rows)^T diag(A) Q_jj(k) W(cols)` at each reduced frequency of `ks`, the
+    /// pressures by LU solves of `D_jj(k)` (`Q_jj` is not formed), the kernel's
+    /// frequency-independent work shared between the k.
     pub fn q(
         &self,
         dlm: &DlmGeometry,
-        k: f64,
+        ks: &[f64],
         rows: &BoxMotions,
         cols: &BoxMotions,
-    ) -> Result<Mat<c64>, Diagnostic> {
-        let w = cols.normalwash(k, self.semichord());
-        let cp = dlm.pressures(k, &w).map_err(aero_error)?;
+    ) -> Result<Vec<Mat<c64>>, Diagnostic> {
+        let w: Vec<Mat<c64>> = ks
+            .iter()
+            .map(|&k| cols.normalwash(k, self.semichord()))
+            .collect();
+        let cp = dlm.pressures_many(ks, &w).map_err(aero_error)?;
         let za = Mat::from_fn(self.boxes.len(), rows.ncols(), |j, r| {
             c64::new(rows.z_load[(j, r)] * self.boxes[j].area, 0.0)
         });
-        Ok(za.transpose() * cp)
+        Ok(cp.iter().map(|cp| za.transpose() * cp).collect())
     }
 }
 
@@ -323,12 +327,12 @@ pub fn modal_gaf_with(
     let mut machs = Vec::new();
     for (mach, ks) in table {
         let dlm = gaf.dlm(mach).map_err(|d| vec![d])?;
-        let (mut q, mut q_hc) = (Vec::new(), Vec::new());
-        for &k in &ks {
-            let all = gaf.q(&dlm, k, &motion, &cols).map_err(|d| vec![d])?;
-            q.push(all.subcols(0, nh).to_owned());
-            q_hc.push(all.subcols(nh, cols.ncols() - nh).to_owned());
-        }
+        let all = gaf.q(&dlm, &ks, &motion, &cols).map_err(|d| vec![d])?;
+        let q = all.iter().map(|a| a.subcols(0, nh).to_owned()).collect();
+        let q_hc = all
+            .iter()
+            .map(|a| a.subcols(nh, cols.ncols() - nh).to_owned())
+            .collect();
         machs.push(MachTable { mach, ks, q, q_hc });
     }
     let n = modes.modes.len();
