@@ -13,10 +13,11 @@
 //! relative flow through the surface from its negative side (positive angle of attack),
 //! gives `AIC = -D^{-1}`.
 
-use faer::Mat;
+use faer::{Mat, MatMut, Par};
 use num_complex::Complex64 as c64;
+use rayon::prelude::*;
 
-use super::factor::{aic_from_normalwash, pressures_from_normalwash};
+use super::factor::{aic_with, pressures_with};
 use super::geometry::BoxGeometry;
 use super::lattice::Lattice;
 use super::mirror::MirrorPairs;
@@ -212,8 +213,10 @@ impl DlmGeometry {
     /// normals) by `Delta Cp` on the boxes, at reduced frequency `k = omega b / V`
     /// (time dependence `e^{i omega t}`). At `k = 0` it is the vortex lattice exactly.
     pub fn normalwash(&self, k: f64) -> Result<Mat<c64>, AeroError> {
-        let mut d = self.each_normalwash(&[k], |_, parts| self.assembled(parts, Ok))?;
-        Ok(d.remove(0))
+        let solve = |_: usize, _: usize, d: MatMut<'_, c64>, _: Par| Ok(d.to_owned());
+        Ok(self
+            .solve_each(&[k], false, solve, |_, d| self.assembled(d))?
+            .remove(0))
     }
 
     /// Aerodynamic influence coefficients `Q_jj(k) = -D_jj(k)^{-1}` (n x n, complex):
@@ -227,7 +230,8 @@ impl DlmGeometry {
     /// [`DlmGeometry::aic`] at several reduced frequencies, the kernel's
     /// frequency-independent work shared between them.
     pub fn aic_many(&self, ks: &[f64]) -> Result<Vec<Mat<c64>>, AeroError> {
-        self.each_normalwash(ks, |_, parts| self.assembled(parts, aic_from_normalwash))
+        let solve = |_: usize, _: usize, d: MatMut<'_, c64>, par: Par| aic_with(d, par);
+        self.solve_each(ks, false, solve, |_, q| self.assembled(q))
     }
 
     /// Pressures `Delta Cp = Q_jj(k) w` for the normalwash columns `w` (n x m, the
@@ -250,26 +254,45 @@ impl DlmGeometry {
             w.len(),
             "one normalwash matrix per reduced frequency"
         );
-        self.each_normalwash(ks, |i, mut parts| match &self.split {
-            Split::Whole(_) => pressures_from_normalwash(parts.remove(0), &w[i]),
-            Split::Mirror { pairs, .. } => {
-                let (w_s, w_a) = pairs.fold(&w[i]);
-                let d_a = parts.pop().expect("two parts");
-                let cp_s = pressures_from_normalwash(parts.remove(0), &w_s)?;
-                let cp_a = pressures_from_normalwash(d_a, &w_a)?;
-                Ok(pairs.unfold(&cp_s, &cp_a))
-            }
+        // The normalwash of each part: that of the boxes, or its symmetric and antisymmetric
+        // halves.
+        let w_parts: Vec<Vec<Mat<c64>>> = match &self.split {
+            Split::Whole(_) => w.iter().map(|w| vec![w.clone()]).collect(),
+            Split::Mirror { pairs, .. } => w
+                .iter()
+                .map(|w| {
+                    let (w_s, w_a) = pairs.fold(w);
+                    vec![w_s, w_a]
+                })
+                .collect(),
+        };
+        let solve = |i: usize, p: usize, d: MatMut<'_, c64>, par: Par| {
+            pressures_with(d, &w_parts[i][p], par)
+        };
+        self.solve_each(ks, true, solve, |_, cp| {
+            Ok(match &self.split {
+                Split::Whole(_) => cp.into_iter().next().expect("one part"),
+                Split::Mirror { pairs, .. } => pairs.unfold(&cp[0], &cp[1]),
+            })
         })
     }
 
-    /// `each(i, parts)` for every `ks[i]`, in order, with `parts` the normalwash matrix `[D]`
-    /// of a whole model or `[D^s, D^a]` of a mirror-split one. The normalwash matrices are
-    /// made in batches of reduced frequencies (as many as fit the lattice's memory budget),
-    /// each batch sharing the kernel's frequency-independent work.
-    fn each_normalwash<T>(
+    /// `combine(i, [solve(i, p, D_p, par)])` for every `ks[i]`, in order, with `D_p` the
+    /// normalwash matrices of the parts: `[D]` of a whole model, `[D^s, D^a]` of a
+    /// mirror-split one.
+    ///
+    /// The normalwash matrices are made in batches of reduced frequencies (as many as fit
+    /// the lattice's memory budget), each batch sharing the kernel's frequency-independent
+    /// work, in the same storage for every batch (`solve` may overwrite it). With `concurrent`, the (k, part) solves of a batch run side by side, each on
+    /// one thread (more efficient than one multi-threaded factorization after the other,
+    /// for the price of their workspaces at once); otherwise one after the other on all
+    /// threads.
+    fn solve_each<R: Send, T>(
         &self,
         ks: &[f64],
-        mut each: impl FnMut(usize, Vec<Mat<c64>>) -> Result<T, AeroError>,
+        concurrent: bool,
+        solve: impl Fn(usize, usize, MatMut<'_, c64>, Par) -> Result<R, AeroError> + Sync,
+        combine: impl Fn(usize, Vec<R>) -> Result<T, AeroError>,
     ) -> Result<Vec<T>, AeroError> {
         let lattice = match &self.split {
             Split::Whole(l) => l,
@@ -277,33 +300,47 @@ impl DlmGeometry {
         };
         let batches = ks.len().div_ceil(lattice.batch_len());
         let mut out = Vec::with_capacity(ks.len());
+        let mut storage = lattice.normalwash_storage(ks.len().div_ceil(batches.max(1)));
         for b in 0..batches {
             let (lo, hi) = (b * ks.len() / batches, (b + 1) * ks.len() / batches);
-            for (i, parts) in lattice
-                .normalwash_parts(&ks[lo..hi])?
-                .into_iter()
+            let d = &mut storage[..hi - lo];
+            lattice.normalwash_parts(&ks[lo..hi], d)?;
+            let jobs: Vec<(usize, usize, MatMut<'_, c64>)> = d
+                .iter_mut()
                 .enumerate()
-            {
-                out.push(each(lo + i, parts)?);
+                .flat_map(|(i, parts)| {
+                    parts
+                        .iter_mut()
+                        .enumerate()
+                        .map(move |(p, d)| (lo + i, p, d.as_mut()))
+                })
+                .collect();
+            let parts = jobs.len() / (hi - lo);
+            let solved: Vec<Result<R, AeroError>> = if concurrent && jobs.len() > 1 {
+                jobs.into_par_iter()
+                    .map(|(i, p, d)| solve(i, p, d, Par::Seq))
+                    .collect()
+            } else {
+                let par = faer::get_global_parallelism();
+                jobs.into_iter()
+                    .map(|(i, p, d)| solve(i, p, d, par))
+                    .collect()
+            };
+            let mut solved = solved.into_iter();
+            for i in lo..hi {
+                let parts = solved.by_ref().take(parts).collect::<Result<Vec<R>, _>>()?;
+                out.push(combine(i, parts)?);
             }
         }
         Ok(out)
     }
 
-    /// `solve` applied to each normalwash part and the results put together: the one part of
-    /// a whole model, or the symmetric and antisymmetric halves of a mirror-split one.
-    fn assembled(
-        &self,
-        parts: Vec<Mat<c64>>,
-        solve: impl Fn(Mat<c64>) -> Result<Mat<c64>, AeroError>,
-    ) -> Result<Mat<c64>, AeroError> {
-        let mut solved = parts
-            .into_iter()
-            .map(solve)
-            .collect::<Result<Vec<_>, _>>()?;
+    /// The solutions of the parts put together: the one part of a whole model, or the
+    /// symmetric and antisymmetric halves of a mirror-split one.
+    fn assembled(&self, mut parts: Vec<Mat<c64>>) -> Result<Mat<c64>, AeroError> {
         Ok(match &self.split {
-            Split::Whole(_) => solved.remove(0),
-            Split::Mirror { pairs, .. } => pairs.assemble(&solved[0], &solved[1]),
+            Split::Whole(_) => parts.remove(0),
+            Split::Mirror { pairs, .. } => pairs.assemble(&parts[0], &parts[1]),
         })
     }
 }

@@ -7,25 +7,24 @@ use faer::linalg::lu::partial_pivoting::{factor, solve};
 use faer::linalg::matmul::triangular::{matmul, BlockStructure};
 use faer::linalg::triangular_inverse::{invert_unit_lower_triangular, invert_upper_triangular};
 use faer::perm::PermRef;
-use faer::{Accum, Mat};
+use faer::{Accum, Mat, MatMut, Par};
 use num_complex::Complex64 as c64;
 
 use super::AeroError;
 
 /// `D_jj = P^T L U`, LU with partial pivoting in place (faer), `L` unit lower and `U` upper
-/// sharing `lu`.
-struct Factored {
-    lu: Mat<c64>,
+/// sharing `lu`, the storage of `D_jj`.
+struct Factored<'a> {
+    lu: MatMut<'a, c64>,
     fwd: Vec<usize>,
     bwd: Vec<usize>,
 }
 
-impl Factored {
+impl<'a> Factored<'a> {
     /// A non-finite pivot, or one below `1e-13` of the largest (coincident boxes give exactly
     /// dependent rows only in exact arithmetic), is [`AeroError::SingularNormalwash`].
-    fn new(mut d: Mat<c64>) -> Result<Factored, AeroError> {
+    fn new(mut d: MatMut<'a, c64>, par: Par) -> Result<Factored<'a>, AeroError> {
         let n = d.nrows();
-        let par = faer::get_global_parallelism();
         let mut fwd = vec![0usize; n];
         let mut bwd = vec![0usize; n];
         let mut mem = MemBuffer::new(factor::lu_in_place_scratch::<usize, c64>(
@@ -58,11 +57,10 @@ impl Factored {
 
     /// `-D^{-1}`: faer's `lu::partial_pivoting::inverse` (triangular inverses and their
     /// product, `2 n^3` complex multiply-adds instead of `8/3 n^3` for solving against `I`),
-    /// with the factored matrix's own storage reused for the product (two n x n complex
-    /// matrices at the peak, not three).
-    fn negative_inverse(self) -> Result<Mat<c64>, AeroError> {
+    /// with the factored matrix's own storage reused for the product (the result the only
+    /// further n x n matrix).
+    fn negative_inverse(self, par: Par) -> Result<Mat<c64>, AeroError> {
         let n = self.lu.nrows();
-        let par = faer::get_global_parallelism();
         let mut x = Mat::<c64>::zeros(n, n);
         invert_unit_lower_triangular(x.as_mut(), self.lu.as_ref(), par);
         invert_upper_triangular(x.as_mut(), self.lu.as_ref(), par);
@@ -84,9 +82,8 @@ impl Factored {
     }
 
     /// `-D^{-1} w`.
-    fn solve_negative(&self, w: &Mat<c64>) -> Result<Mat<c64>, AeroError> {
+    fn solve_negative(&self, w: &Mat<c64>, par: Par) -> Result<Mat<c64>, AeroError> {
         let n = self.lu.nrows();
-        let par = faer::get_global_parallelism();
         let mut x = -w;
         let mut mem = MemBuffer::new(solve::solve_in_place_scratch::<usize, c64>(
             n,
@@ -120,12 +117,26 @@ fn finite(x: Mat<c64>) -> Result<Mat<c64>, AeroError> {
 
 /// AIC from a normalwash matrix: `Q_jj = -D_jj^{-1}` (n x n). A singular `D_jj` (see
 /// [`AeroError::SingularNormalwash`]) or a non-finite result is an error.
-pub fn aic_from_normalwash(d: Mat<c64>) -> Result<Mat<c64>, AeroError> {
-    Factored::new(d)?.negative_inverse()
+pub fn aic_from_normalwash(mut d: Mat<c64>) -> Result<Mat<c64>, AeroError> {
+    aic_with(d.as_mut(), faer::get_global_parallelism())
+}
+
+/// [`aic_from_normalwash`] on `par` threads, overwriting `d`.
+pub(super) fn aic_with(d: MatMut<'_, c64>, par: Par) -> Result<Mat<c64>, AeroError> {
+    Factored::new(d, par)?.negative_inverse(par)
 }
 
 /// Pressures `Delta Cp = Q_jj w = -D_jj^{-1} w` for the normalwash columns `w` (n x m), by
 /// LU solves.
-pub fn pressures_from_normalwash(d: Mat<c64>, w: &Mat<c64>) -> Result<Mat<c64>, AeroError> {
-    Factored::new(d)?.solve_negative(w)
+pub fn pressures_from_normalwash(mut d: Mat<c64>, w: &Mat<c64>) -> Result<Mat<c64>, AeroError> {
+    pressures_with(d.as_mut(), w, faer::get_global_parallelism())
+}
+
+/// [`pressures_from_normalwash`] on `par` threads, overwriting `d`.
+pub(super) fn pressures_with(
+    d: MatMut<'_, c64>,
+    w: &Mat<c64>,
+    par: Par,
+) -> Result<Mat<c64>, AeroError> {
+    Factored::new(d, par)?.solve_negative(w, par)
 }

@@ -7,13 +7,13 @@
 use faer::{ColMut, Mat};
 use num_complex::Complex64 as c64;
 use rayon::prelude::*;
-use std::f64::consts::PI;
+use std::collections::HashMap;
 
 use super::dlm::{check_mach, DlmSettings, Kernel};
 use super::geometry::BoxGeometry;
-use super::integrate::{line_integrals, station_weights};
-use super::kernel::{Approximation, KernelStation, Series};
-use super::lanes::{select, splat, C4, F4};
+use super::kernel::{Approximation, Series};
+use super::lanes::{C4, F4};
+use super::pair::{End, Pair};
 use super::vlm::horseshoe_normalwash;
 use super::AeroError;
 
@@ -27,12 +27,12 @@ struct Receiver {
 
 /// Four receiving points (the lanes of the kernel evaluation).
 #[derive(Debug, Clone, Copy)]
-struct ReceiverLanes {
-    x: F4,
-    y: F4,
-    z: F4,
-    cos_g: F4,
-    sin_g: F4,
+pub(super) struct ReceiverLanes {
+    pub(super) x: F4,
+    pub(super) y: F4,
+    pub(super) z: F4,
+    pub(super) cos_g: F4,
+    pub(super) sin_g: F4,
 }
 
 impl ReceiverLanes {
@@ -53,17 +53,21 @@ impl ReceiverLanes {
 
 /// Sending doublet line: a box or one of its images, in the column of that box.
 #[derive(Debug, Clone, Copy)]
-struct Sender {
-    factor: f64,
+pub(super) struct Sender {
+    pub(super) factor: f64,
     /// Which part of a split lattice the sender adds to (0: the box itself and its XY
     /// image; 1: its XZ images).
     part: usize,
-    mid: [f64; 3],
-    e: f64,
-    tan_sweep: f64,
-    cos_g: f64,
-    sin_g: f64,
-    chord: f64,
+    pub(super) mid: [f64; 3],
+    /// Half-span of the doublet line.
+    pub(super) e: f64,
+    pub(super) tan_sweep: f64,
+    pub(super) cos_g: f64,
+    pub(super) sin_g: f64,
+    pub(super) chord: f64,
+    /// The end of this doublet line at which the previous one of its chain (the same image
+    /// of the previous box) ends, if any.
+    shared_end: Option<End>,
 }
 
 impl Sender {
@@ -85,6 +89,7 @@ impl Sender {
             cos_g: d[1] / two_e,
             sin_g: d[2] / two_e,
             chord: b.chord,
+            shared_end: None,
         };
         (s, a, o)
     }
@@ -112,6 +117,8 @@ pub(super) struct Lattice {
     /// Steady normalwash factors `D_jj^VLM` (images included), a column of `n` per box
     /// and part, box-major.
     d_vlm: Vec<f64>,
+    /// The boxes in chains of spanwise neighbours ([`chains`]).
+    chains: Vec<Vec<usize>>,
 }
 
 impl Lattice {
@@ -196,6 +203,24 @@ impl Lattice {
             .step_by(4)
             .map(|i0| ReceiverLanes::gather(&receivers, i0))
             .collect();
+        let box_lines: Vec<_> = lines.iter().step_by(images).copied().collect();
+        let chains = chains(&box_lines);
+        let key = |p: &[f64; 3]| p.map(f64::to_bits);
+        for chain in &chains {
+            for w in chain.windows(2) {
+                for m in 0..images {
+                    let (a0, o0) = lines[w[0] * images + m];
+                    let (a1, o1) = lines[w[1] * images + m];
+                    senders[w[1] * images + m].shared_end = if key(&a1) == key(&o0) {
+                        Some(End::Inboard)
+                    } else if key(&o1) == key(&a0) {
+                        Some(End::Outboard)
+                    } else {
+                        None
+                    };
+                }
+            }
+        }
         Ok(Lattice {
             mach,
             settings: *settings,
@@ -205,7 +230,23 @@ impl Lattice {
             images,
             parts,
             d_vlm,
+            chains,
         })
+    }
+
+    /// The lattice with every box its own chain (no station shared), for tests.
+    #[cfg(test)]
+    pub(super) fn without_chains(&self) -> Lattice {
+        let mut l = self.clone();
+        l.chains = (0..self.n).map(|j| vec![j]).collect();
+        l.senders.iter_mut().for_each(|s| s.shared_end = None);
+        l
+    }
+
+    /// How many of the boxes are not the first of their chain, for tests.
+    #[cfg(test)]
+    pub(super) fn linked_boxes(&self) -> usize {
+        self.chains.iter().map(|c| c.len() - 1).sum()
     }
 
     /// The steady normalwash matrix of `part` (see [`Lattice::normalwash_parts`]).
@@ -221,13 +262,26 @@ impl Lattice {
         (BATCH_BYTES / bytes.max(1)).clamp(1, MAX_BATCH)
     }
 
-    /// The normalwash matrices at each reduced frequency of `ks` (at most [`MAX_BATCH`]):
+    /// Storage for the normalwash matrices of `k` reduced frequencies, each its `parts`.
+    pub(super) fn normalwash_storage(&self, k: usize) -> Vec<Vec<Mat<c64>>> {
+        let n = self.n;
+        (0..k)
+            .map(|_| (0..self.parts).map(|_| Mat::zeros(n, n)).collect())
+            .collect()
+    }
+
+    /// The normalwash matrices at each reduced frequency of `ks` (at most [`MAX_BATCH`]),
+    /// written into `d` ([`Lattice::normalwash_storage`] of `ks.len()`):
     /// `D_0 + D_1` and, when split, `D_0 - D_1`. The frequency-independent part of every
     /// (receiver, doublet line) pair is computed once for all of `ks`.
-    pub(super) fn normalwash_parts(&self, ks: &[f64]) -> Result<Vec<Vec<Mat<c64>>>, AeroError> {
+    pub(super) fn normalwash_parts(
+        &self,
+        ks: &[f64],
+        d: &mut [Vec<Mat<c64>>],
+    ) -> Result<(), AeroError> {
         assert!(
-            ks.len() <= MAX_BATCH,
-            "at most MAX_BATCH reduced frequencies"
+            ks.len() <= MAX_BATCH && d.len() == ks.len(),
+            "at most MAX_BATCH reduced frequencies, and storage for each"
         );
         if let Some(&k) = ks.iter().find(|k| !(k.is_finite() && **k >= 0.0)) {
             return Err(AeroError::InvalidReducedFrequency { k });
@@ -256,59 +310,137 @@ impl Lattice {
             }),
         };
         let n = self.n;
-        let mut d: Vec<Vec<Mat<c64>>> = ks
-            .iter()
-            .map(|_| (0..self.parts).map(|_| Mat::zeros(n, n)).collect())
-            .collect();
-        // Column j of every matrix, k-major then part.
+        // Column j of every matrix, k-major then part, gathered by chain.
         let mut columns: Vec<Vec<ColMut<'_, c64>>> = (0..n).map(|_| Vec::new()).collect();
         for m in d.iter_mut().flatten() {
             for (j, c) in m.col_iter_mut().enumerate() {
                 columns[j].push(c);
             }
         }
-        columns
+        let mut columns: Vec<Option<Vec<ColMut<'_, c64>>>> =
+            columns.into_iter().map(Some).collect();
+        let tasks: Vec<Vec<(usize, Vec<ColMut<'_, c64>>)>> = self
+            .chains
+            .iter()
+            .map(|chain| {
+                chain
+                    .iter()
+                    .map(|&j| (j, columns[j].take().expect("every box in one chain")))
+                    .collect()
+            })
+            .collect();
+        tasks
             .into_par_iter()
-            .enumerate()
-            .for_each(|(j, mut cols)| match self.settings.kernel {
-                Kernel::Parabolic => self.column::<3>(j, &mut cols, &freq),
-                Kernel::Quartic => self.column::<5>(j, &mut cols, &freq),
+            .for_each(|mut task| match self.settings.kernel {
+                Kernel::Parabolic => self.chain::<3>(&mut task, &freq),
+                Kernel::Quartic => self.chain::<5>(&mut task, &freq),
             });
-        Ok(d)
+        Ok(())
     }
 
-    /// Column `j` of each normalwash matrix (`cols`, k-major then part), with `N` stations
-    /// per doublet line.
-    fn column<const N: usize>(&self, j: usize, cols: &mut [ColMut<'_, c64>], freq: &Frequencies) {
-        let (n, parts) = (self.n, self.parts);
-        let vlm = &self.d_vlm[j * parts * n..(j + 1) * parts * n];
-        let first = j * self.images;
-        let sends = &self.senders[first..first + self.images];
+    /// The columns of one chain of boxes in each normalwash matrix (`task`: box and its
+    /// columns, k-major then part), with `N` stations per doublet line.
+    fn chain<const N: usize>(
+        &self,
+        task: &mut [(usize, Vec<ColMut<'_, c64>>)],
+        freq: &Frequencies,
+    ) {
+        let (n, parts, images) = (self.n, self.parts, self.images);
         let oscillating = freq.k_dims.iter().any(|&k| k > 0.0);
         let beta2 = 1.0 - self.mach * self.mach;
         let mut pair = Pair::<N>::empty();
+        let mut acc = vec![[[C4::ZERO; 2]; MAX_BATCH]; task.len()];
+        let mut carry = [(C4::ZERO, C4::ZERO); MAX_BATCH];
         for (chunk, r) in self.receiver_lanes.iter().enumerate() {
             let i0 = 4 * chunk;
-            let mut v = [[C4::ZERO; 2]; MAX_BATCH];
-            if oscillating {
-                for (m, s) in sends.iter().enumerate() {
-                    pair.prepare(r, s, self.mach, beta2, &freq.series);
+            acc.fill([[C4::ZERO; 2]; MAX_BATCH]);
+            for m in (0..images).filter(|_| oscillating) {
+                // Whether `carry` holds the increments the next pair reuses, with K2.
+                let mut carried: Option<bool> = None;
+                for c in 0..task.len() {
+                    let index = task[c].0 * images + m;
+                    let s = &self.senders[index];
+                    pair.prepare(
+                        r,
+                        s,
+                        self.mach,
+                        beta2,
+                        &freq.series,
+                        s.shared_end.zip(carried),
+                    );
+                    let pass = task
+                        .get(c + 1)
+                        .and_then(|(j, _)| self.senders[j * images + m].shared_end)
+                        .map(|end| match end.opposite() {
+                            End::Inboard => 0,
+                            End::Outboard => 1,
+                        });
                     for (b, &k) in freq.k_dims.iter().enumerate() {
                         if k > 0.0 {
-                            v[b][s.part] += pair.increment(&freq.series, k, freq.rot[b][first + m]);
+                            let (inc, ends) =
+                                pair.increment(&freq.series, k, freq.rot[b][index], carry[b]);
+                            acc[c][b][s.part] += inc;
+                            if let Some(end) = pass {
+                                carry[b] = ends[end];
+                            }
                         }
                     }
+                    carried = pass.and(pair.passes_on());
                 }
             }
-            for (c, col) in cols.iter_mut().enumerate() {
-                let (b, p) = (c / parts, c % parts);
-                let v = (v[b][0] + v[b][1] * PART_SIGN[p]).to_array();
-                for (l, v) in v.iter().enumerate().take(n - i0) {
-                    col[i0 + l] = c64::new(vlm[p * n + i0 + l], 0.0) + v;
+            for ((j, cols), v) in task.iter_mut().zip(&acc) {
+                let vlm = &self.d_vlm[*j * parts * n..(*j + 1) * parts * n];
+                for (c, col) in cols.iter_mut().enumerate() {
+                    let (b, p) = (c / parts, c % parts);
+                    let v = (v[b][0] + v[b][1] * PART_SIGN[p]).to_array();
+                    for (l, v) in v.iter().enumerate().take(n - i0) {
+                        col[i0 + l] = c64::new(vlm[p * n + i0 + l], 0.0) + v;
+                    }
                 }
             }
         }
     }
+}
+
+/// The longest chain of [`chains`]: the chains are the units of parallel work.
+const MAX_CHAIN: usize = 16;
+
+/// The boxes (given by their doublet lines' inboard and outboard ends) in chains of at most
+/// [`MAX_CHAIN`], each box's doublet line starting where the previous one ends (the spanwise
+/// neighbours of a strip), every box in one chain. The kernel at the common end of two
+/// neighbours is evaluated once ([`super::pair`]).
+fn chains(lines: &[([f64; 3], [f64; 3])]) -> Vec<Vec<usize>> {
+    let n = lines.len();
+    let key = |p: &[f64; 3]| p.map(f64::to_bits);
+    let mut starting_at = HashMap::new();
+    for (j, (a, _)) in lines.iter().enumerate() {
+        starting_at.entry(key(a)).or_insert(j);
+    }
+    let mut next = vec![None; n];
+    let mut has_previous = vec![false; n];
+    for (j, (_, o)) in lines.iter().enumerate() {
+        if let Some(&after) = starting_at.get(&key(o)) {
+            if after != j && !has_previous[after] {
+                next[j] = Some(after);
+                has_previous[after] = true;
+            }
+        }
+    }
+    let mut visited = vec![false; n];
+    let mut out = Vec::new();
+    // Chains start at boxes without a predecessor; then whatever is left (rings).
+    let starts = (0..n).filter(|&j| !has_previous[j]).chain(0..n);
+    for start in starts {
+        let mut run = Vec::new();
+        let mut at = Some(start);
+        while let Some(j) = at.filter(|&j| !visited[j]) {
+            visited[j] = true;
+            run.push(j);
+            at = next[j];
+        }
+        out.extend(run.chunks(MAX_CHAIN).map(<[usize]>::to_vec));
+    }
+    out
 }
 
 /// The most reduced frequencies of one [`Lattice::normalwash_parts`] call.
@@ -324,152 +456,4 @@ struct Frequencies<'a> {
     /// `e^{i k (e/2) tan(sweep)}` per k and sender.
     rot: &'a [Vec<c64>],
     series: Series,
-}
-
-/// The frequency-independent part of one (four receiving points, doublet line) pair: the
-/// kernel at the `N` stations and their integration weights. A coplanar receiving point
-/// on the trailing edge line of the doublet line (the `1 / (y - eta)^2` finite part is
-/// infinite there) takes the mean of the two sides, where the `1 / (y - e)` parts cancel,
-/// like the vortex lattice's cut-off on a trailing vortex.
-struct Pair<const N: usize> {
-    /// One side, or two.
-    sides: [PairSide<N>; 2],
-    count: usize,
-}
-
-impl<const N: usize> Pair<N> {
-    fn empty() -> Self {
-        Pair {
-            sides: [PairSide::empty(), PairSide::empty()],
-            count: 0,
-        }
-    }
-
-    /// Prepares the pair of the receivers `r` and the doublet line `s`, in place.
-    #[inline(always)]
-    fn prepare(&mut self, r: &ReceiverLanes, s: &Sender, mach: f64, beta2: f64, series: &Series) {
-        let dx = r.x - s.mid[0];
-        let dy = r.y - s.mid[1];
-        let dz = r.z - s.mid[2];
-        let ybar = dy * s.cos_g + dz * s.sin_g;
-        let zbar = dz * s.cos_g - dy * s.sin_g;
-        let e = s.e;
-        let on_edge =
-            zbar.abs().simd_le(splat(1e-3 * e)) & (ybar.abs() - e).abs().simd_le(splat(1e-9 * e));
-        let args = (r, s, dx, zbar, mach, beta2, series);
-        if !on_edge.any() {
-            self.sides[0].prepare(args, ybar, 1.0);
-            self.count = 1;
-            return;
-        }
-        // In the other lanes both sides are the same point, and their mean its value.
-        let d = select(on_edge, splat(1e-6 * e), F4::ZERO);
-        self.sides[0].prepare(args, ybar + d, 0.5);
-        self.sides[1].prepare(args, ybar - d, 0.5);
-        self.count = 2;
-    }
-
-    /// The oscillatory increment `D_rs - D_rs^VLM` at `k = omega / V`, with `rot` the
-    /// sender's phase factor.
-    #[inline(always)]
-    fn increment(&self, series: &Series, k: f64, rot: c64) -> C4 {
-        let mut sum = self.sides[0].increment(series, k, rot);
-        if self.count == 2 {
-            sum += self.sides[1].increment(series, k, rot);
-        }
-        sum
-    }
-}
-
-/// What [`PairSide::prepare`] takes besides the spanwise coordinate: the receivers, the
-/// doublet line, `dx`, `zbar`, the Mach number, `beta^2` and the series.
-type SideArgs<'a> = (&'a ReceiverLanes, &'a Sender, F4, F4, f64, f64, &'a Series);
-
-/// [`Pair`] at one point: the kernel at the stations, and the weights of its `K1` and `K2`
-/// increments (the numerators' `-T1`, `-T2`, the integration weights, `c_s / 8 pi` and the
-/// image factor) whose sum is the pair's increment.
-struct PairSide<const N: usize> {
-    stations: [KernelStation; N],
-    w1: [F4; N],
-    w2: [F4; N],
-    /// Whether any lane is off the plane of the doublet line (the `K2` term is zero in all
-    /// lanes otherwise).
-    nonplanar: bool,
-    dx: F4,
-}
-
-impl<const N: usize> PairSide<N> {
-    fn empty() -> Self {
-        PairSide {
-            stations: [KernelStation::default(); N],
-            w1: [F4::ZERO; N],
-            w2: [F4::ZERO; N],
-            nonplanar: false,
-            dx: F4::ZERO,
-        }
-    }
-
-    /// Prepares the side at the spanwise coordinate `ybar` of the receivers, its weights
-    /// scaled by `scale`, in place.
-    #[inline(always)]
-    fn prepare(&mut self, args: SideArgs<'_>, ybar: F4, scale: f64) {
-        let (r, s, dx, zbar, mach, beta2, series) = args;
-        // Receiving normal relative to the sending one.
-        let cos_rel = r.cos_g * s.cos_g + r.sin_g * s.sin_g;
-        let sin_rel = r.sin_g * s.cos_g - r.cos_g * s.sin_g;
-        let e = s.e;
-        let fractions: &[f64] = if N == 5 {
-            &[-1.0, -0.5, 0.0, 0.5, 1.0]
-        } else {
-            &[-1.0, 0.0, 1.0]
-        };
-        let ints = line_integrals(ybar, zbar, e, N == 3);
-        self.nonplanar = !ints.coplanar.all();
-        self.dx = dx;
-        let wj = station_weights::<N>(&ints.j, ybar, e);
-        let wg = if self.nonplanar {
-            station_weights::<N>(&ints.g, ybar, e)
-        } else {
-            [F4::ZERO; N]
-        };
-        let c = s.chord / (8.0 * PI) * s.factor * scale;
-        for m in 0..N {
-            let eta = fractions[m] * e;
-            let t = ybar - eta;
-            self.w1[m] = -(wj[m] * cos_rel) * c;
-            if self.nonplanar {
-                let t2 = zbar * (zbar * cos_rel - t * sin_rel);
-                self.w2[m] = select(ints.coplanar, F4::ZERO, -(wg[m] * t2) * c);
-            }
-            let r1 = (t * t + zbar * zbar).sqrt();
-            self.stations[m] = KernelStation::new(series, dx - eta * s.tan_sweep, r1, mach, beta2);
-        }
-    }
-
-    #[inline(always)]
-    fn increment(&self, series: &Series, k: f64, rot: c64) -> C4 {
-        if self.nonplanar {
-            self.sum::<true>(series, k, rot)
-        } else {
-            self.sum::<false>(series, k, rot)
-        }
-    }
-
-    /// `sum_m w1_m (K1 e^{-i k x0} - K10)_m + w2_m (K2 e^{-i k x0} - K20)_m`, the phase
-    /// `e^{-i k x0}` at the stations (`x0 = dx - eta tan(sweep)`) by powers of `rot`.
-    #[inline(always)]
-    fn sum<const NONPLANAR: bool>(&self, series: &Series, k: f64, rot: c64) -> C4 {
-        let step = if N == 5 { rot } else { rot * rot };
-        let mut phase = C4::cis(self.dx * -k) * (rot * rot).conj();
-        let mut sum = C4::ZERO;
-        for m in 0..N {
-            let (inc1, inc2) = self.stations[m].increment::<NONPLANAR>(series, k, phase);
-            sum += inc1 * self.w1[m];
-            if NONPLANAR {
-                sum += inc2 * self.w2[m];
-            }
-            phase = phase * step;
-        }
-        sum
-    }
 }

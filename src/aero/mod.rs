@@ -26,6 +26,7 @@ mod kernel;
 mod lanes;
 mod lattice;
 mod mirror;
+mod pair;
 pub mod spline;
 mod vlm;
 

@@ -308,6 +308,88 @@ fn batched_frequencies_equal_single_calls_and_k0_is_the_vortex_lattice() {
 }
 
 #[test]
+fn shared_stations_equal_the_unshared_evaluation() {
+    // Spanwise neighbours share the kernel at their common doublet-line end: the normalwash
+    // must equal that of every station evaluated per box (to round-off of the station
+    // coordinates). A swept, tapered wing with a winglet on its tip edge (the chain goes on
+    // across the kink, with non-planar pairs), a tail whose collocation points lie on the
+    // wing's box edge lines (two-sided pairs), with XZ and XY images (mirrored doublet lines
+    // share reversed ends), and the full wing split into its halves.
+    use super::super::lattice::Lattice;
+    use super::super::mirror::MirrorPairs;
+    let mut half = super::panel([0.0, 0.0, 0.0], 1.0, [0.4, 1.5, 0.0], 0.6, 3, 6);
+    half.extend(super::panel(
+        [0.4, 1.5, 0.0],
+        0.6,
+        [0.6, 1.5, 0.5],
+        0.4,
+        3,
+        2,
+    ));
+    half.extend(super::panel(
+        [3.0, 0.5, 0.1],
+        0.5,
+        [3.0, 1.0, 0.1],
+        0.5,
+        2,
+        2,
+    ));
+    let mut full = super::panel([0.3, -1.5, 0.0], 0.7, [0.3, 1.5, 0.0], 0.7, 2, 8);
+    full.extend(super::panel(
+        [0.3, 1.5, 0.0],
+        0.7,
+        [0.5, 1.5, 0.4],
+        0.5,
+        2,
+        2,
+    ));
+    full.extend(super::panel(
+        [0.5, -1.5, 0.4],
+        0.5,
+        [0.3, -1.5, 0.0],
+        0.7,
+        2,
+        2,
+    ));
+    let cases = [
+        (&half, Mirror::None, Mirror::None, false),
+        (&half, Mirror::Symmetric, Mirror::Symmetric, false),
+        (&half, Mirror::Antisymmetric, Mirror::None, false),
+        (&full, Mirror::Symmetric, Mirror::None, true),
+    ];
+    for (boxes, xz, xy, split) in cases {
+        for kernel in [Kernel::Parabolic, Kernel::Quartic] {
+            let settings = DlmSettings {
+                kernel,
+                symmetry: Symmetry { xz, xy },
+                reference_semichord: 0.5,
+            };
+            let modelled = if split {
+                MirrorPairs::find(boxes)
+                    .expect("a mirror-symmetric wing")
+                    .half_boxes(boxes)
+            } else {
+                boxes.clone()
+            };
+            let chained = Lattice::new(&modelled, 0.6, &settings, split).unwrap();
+            assert!(chained.linked_boxes() > modelled.len() / 2);
+            let ks = [0.3, 1.7];
+            let normalwash = |l: &Lattice| {
+                let mut d = l.normalwash_storage(ks.len());
+                l.normalwash_parts(&ks, &mut d).unwrap();
+                d
+            };
+            let shared = normalwash(&chained);
+            let alone = normalwash(&chained.without_chains());
+            for (a, b) in shared.iter().flatten().zip(alone.iter().flatten()) {
+                let dev = (a - b).norm_max() / b.norm_max();
+                assert!(dev < 1e-12, "{xz:?} {xy:?} {kernel:?}: {dev:e}");
+            }
+        }
+    }
+}
+
+#[test]
 fn receiver_on_a_trailing_edge_line_stays_finite() {
     // Tail collocation points exactly behind the wing's box edges (y = 0.5, 1.0): the
     // coplanar finite part (and the VLM's trailing leg) is singular there. The AIC must stay
