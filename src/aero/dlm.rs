@@ -215,7 +215,7 @@ impl DlmGeometry {
     pub fn normalwash(&self, k: f64) -> Result<Mat<c64>, AeroError> {
         let solve = |_: usize, _: usize, d: MatMut<'_, c64>, _: Par| Ok(d.to_owned());
         Ok(self
-            .solve_each(&[k], false, solve, |_, d| self.assembled(d))?
+            .solve_each(&[k], solve, |_, d| self.assembled(d))?
             .remove(0))
     }
 
@@ -231,7 +231,7 @@ impl DlmGeometry {
     /// frequency-independent work shared between them.
     pub fn aic_many(&self, ks: &[f64]) -> Result<Vec<Mat<c64>>, AeroError> {
         let solve = |_: usize, _: usize, d: MatMut<'_, c64>, par: Par| aic_with(d, par);
-        self.solve_each(ks, false, solve, |_, q| self.assembled(q))
+        self.solve_each(ks, solve, |_, q| self.assembled(q))
     }
 
     /// Pressures `Delta Cp = Q_jj(k) w` for the normalwash columns `w` (n x m, the
@@ -269,7 +269,7 @@ impl DlmGeometry {
         let solve = |i: usize, p: usize, d: MatMut<'_, c64>, par: Par| {
             pressures_with(d, &w_parts[i][p], par)
         };
-        self.solve_each(ks, true, solve, |_, cp| {
+        self.solve_each(ks, solve, |_, cp| {
             Ok(match &self.split {
                 Split::Whole(_) => cp.into_iter().next().expect("one part"),
                 Split::Mirror { pairs, .. } => pairs.unfold(&cp[0], &cp[1]),
@@ -283,14 +283,13 @@ impl DlmGeometry {
     ///
     /// The normalwash matrices are made in batches of reduced frequencies (as many as fit
     /// the lattice's memory budget), each batch sharing the kernel's frequency-independent
-    /// work, in the same storage for every batch (`solve` may overwrite it). With `concurrent`, the (k, part) solves of a batch run side by side, each on
-    /// one thread (more efficient than one multi-threaded factorization after the other,
-    /// for the price of their workspaces at once); otherwise one after the other on all
-    /// threads.
+    /// work, in the same storage for every batch (`solve` may overwrite it). The (k, part)
+    /// solves of a batch run side by side, each on one thread: faster than one
+    /// multi-threaded factorization after the other, for the price of their workspaces at
+    /// once.
     fn solve_each<R: Send, T>(
         &self,
         ks: &[f64],
-        concurrent: bool,
         solve: impl Fn(usize, usize, MatMut<'_, c64>, Par) -> Result<R, AeroError> + Sync,
         combine: impl Fn(usize, Vec<R>) -> Result<T, AeroError>,
     ) -> Result<Vec<T>, AeroError> {
@@ -316,7 +315,7 @@ impl DlmGeometry {
                 })
                 .collect();
             let parts = jobs.len() / (hi - lo);
-            let solved: Vec<Result<R, AeroError>> = if concurrent && jobs.len() > 1 {
+            let solved: Vec<Result<R, AeroError>> = if jobs.len() > 1 {
                 jobs.into_par_iter()
                     .map(|(i, p, d)| solve(i, p, d, Par::Seq))
                     .collect()
