@@ -15,6 +15,9 @@
 //! points inside the strip, the parabolic method (Rodden 1971, eq. 32) also keeps the
 //! finite part while `|2 e z / (y^2 + z^2 - e^2)| <= 0.3`; the quartic method (Rodden
 //! 1998, eqs. 22-25) keeps the full value including the `pi / |z|` term.
+//!
+//! The fit and the integration are linear in the station values: [`station_weights`] gives
+//! the integral as a weighted sum of them, the weights independent of the reduced frequency.
 
 use super::lanes::{select, splat, F4};
 

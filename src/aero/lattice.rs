@@ -1,8 +1,10 @@
 //! One doublet lattice: the receiving points in groups of four (the SIMD lanes of
-//! [`super::lanes`]), the sending doublet lines with their symmetry images, the steady
-//! vortex-lattice matrix, and the oscillatory increment of every (receiver, doublet line)
-//! pair at a reduced frequency (the formulas in [`super::dlm`]). [`super::dlm::DlmGeometry`]
-//! holds one lattice, or the half lattice of a mirror-split model.
+//! [`super::lanes`]), the sending doublet lines with their symmetry images, their chains of
+//! spanwise neighbours, the steady vortex-lattice matrix, and the normalwash matrices at a
+//! batch of reduced frequencies: every (receiver, doublet line) pair prepared once
+//! ([`super::pair`]) and its oscillatory increment added at each k (the formulas in
+//! [`super::dlm`]). [`super::dlm::DlmGeometry`] holds one lattice, or the half lattice of a
+//! mirror-split model.
 
 use faer::{ColMut, Mat};
 use num_complex::Complex64 as c64;
@@ -371,17 +373,14 @@ impl Lattice {
                     let pass = task
                         .get(c + 1)
                         .and_then(|(j, _)| self.senders[j * images + m].shared_end)
-                        .map(|end| match end.opposite() {
-                            End::Inboard => 0,
-                            End::Outboard => 1,
-                        });
+                        .map(End::opposite);
                     for (b, &k) in freq.k_dims.iter().enumerate() {
                         if k > 0.0 {
                             let (inc, ends) =
                                 pair.increment(&freq.series, k, freq.rot[b][index], carry[b]);
                             acc[c][b][s.part] += inc;
                             if let Some(end) = pass {
-                                carry[b] = ends[end];
+                                carry[b] = ends[end as usize];
                             }
                         }
                     }

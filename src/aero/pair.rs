@@ -21,11 +21,11 @@ use super::lanes::{select, splat, C4, F4};
 use super::lattice::{ReceiverLanes, Sender};
 
 /// An end of a doublet line: its first station (`eta = -e`, the inboard quarter-chord
-/// point) or its last (`eta = e`).
+/// point) or its last (`eta = e`); the index of its increments in [`Pair::increment`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(super) enum End {
-    Inboard,
-    Outboard,
+    Inboard = 0,
+    Outboard = 1,
 }
 
 impl End {
@@ -108,7 +108,7 @@ impl<const N: usize> Pair<N> {
 
     /// The increment `D_rs - D_rs^VLM` at `k = omega / V`, with `rot` the sender's phase
     /// factor and `carried` the previous pair's increments at the reused end (if any), and
-    /// the increments at the first and last station.
+    /// the increments at the ends (indexed by [`End`]).
     #[inline(always)]
     pub(super) fn increment(
         &self,
