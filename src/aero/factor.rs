@@ -56,7 +56,8 @@ impl<'a> Factored<'a> {
     }
 
     /// `-D^{-1}`: faer's `lu::partial_pivoting::inverse` (triangular inverses and their
-    /// product, `2 n^3` complex multiply-adds instead of `8/3 n^3` for solving against `I`),
+    /// product: with the LU `n^3` complex multiply-adds, against `4/3 n^3` for solving
+    /// against `I`),
     /// with the factored matrix's own storage reused for the product (the result the only
     /// further n x n matrix).
     fn negative_inverse(self, par: Par) -> Result<Mat<c64>, AeroError> {
