@@ -96,19 +96,20 @@ fn run(n: usize, kernel: Kernel, n_k: usize, direct: bool, pressures: bool) {
         let cp = geo.pressures_many(&ks, &w).unwrap();
         t_aic = t.elapsed().as_secs_f64();
         check = cp.iter().map(|cp| cp[(0, 0)].re).sum();
-    }
-    for &k in ks.iter().filter(|_| !pressures) {
-        let t = Instant::now();
-        let q = geo.aic(k).unwrap();
-        let dt = t.elapsed().as_secs_f64();
-        t_aic += dt;
-        if std::env::var_os("AIC_VERBOSE").is_some() {
-            println!(
-                "  k = {k:.4}: AIC {dt:.3} s, RSS {:.0} MB",
-                status_mb("VmRSS:")
-            );
+    } else {
+        for &k in &ks {
+            let t = Instant::now();
+            let q = geo.aic(k).unwrap();
+            let dt = t.elapsed().as_secs_f64();
+            t_aic += dt;
+            if std::env::var_os("AIC_VERBOSE").is_some() {
+                println!(
+                    "  k = {k:.4}: AIC {dt:.3} s, RSS {:.0} MB",
+                    status_mb("VmRSS:")
+                );
+            }
+            check += q[(0, 0)].re;
         }
-        check += q[(0, 0)].re;
     }
     println!(
         "boxes {:5} kernel {:9} n_k {:2} {} {}: total {:7.3} s (geometry+VLM {:.3} s, per k {:.3} s), peak RSS {:.0} MB [check {:.6e}]",

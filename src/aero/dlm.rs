@@ -254,20 +254,23 @@ impl DlmGeometry {
             w.len(),
             "one normalwash matrix per reduced frequency"
         );
-        // The normalwash of each part: that of the boxes, or its symmetric and antisymmetric
-        // halves.
-        let w_parts: Vec<Vec<Mat<c64>>> = match &self.split {
-            Split::Whole(_) => w.iter().map(|w| vec![w.clone()]).collect(),
+        // The symmetric and antisymmetric halves of the normalwash of a mirror-split model.
+        let folded: Vec<[Mat<c64>; 2]> = match &self.split {
+            Split::Whole(_) => Vec::new(),
             Split::Mirror { pairs, .. } => w
                 .iter()
                 .map(|w| {
                     let (w_s, w_a) = pairs.fold(w);
-                    vec![w_s, w_a]
+                    [w_s, w_a]
                 })
                 .collect(),
         };
         let solve = |i: usize, p: usize, d: MatMut<'_, c64>, par: Par| {
-            pressures_with(d, &w_parts[i][p], par)
+            let w = match &self.split {
+                Split::Whole(_) => &w[i],
+                Split::Mirror { .. } => &folded[i][p],
+            };
+            pressures_with(d, w, par)
         };
         self.solve_each(ks, solve, |_, cp| {
             Ok(match &self.split {

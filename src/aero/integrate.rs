@@ -77,6 +77,16 @@ pub(crate) fn line_integrals(
     }
 }
 
+/// The stations' `eta / e` along a doublet line for `n = 3` (parabola) or `5` (quartic)
+/// stations, in the order of [`station_weights`].
+pub(crate) fn station_fractions(n: usize) -> &'static [f64] {
+    match n {
+        3 => &[-1.0, 0.0, 1.0],
+        5 => &[-1.0, -0.5, 0.0, 0.5, 1.0],
+        _ => unreachable!("three or five stations"),
+    }
+}
+
 /// Weights `w_s` of the values at the stations (`eta = -e, 0, e` for `N = 3`, the
 /// parabola of Rodden 1971 eqs. 28-30; `-e, -e/2, 0, e/2, e` for `N = 5`, the quartic of
 /// Rodden 1998 eqs. 15-19) such that `sum_s w_s P(eta_s) = int_{-e}^{e} P(eta) / (...)` for

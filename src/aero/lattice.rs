@@ -207,15 +207,14 @@ impl Lattice {
             .collect();
         let box_lines: Vec<_> = lines.iter().step_by(images).copied().collect();
         let chains = chains(&box_lines);
-        let key = |p: &[f64; 3]| p.map(f64::to_bits);
         for chain in &chains {
             for w in chain.windows(2) {
                 for m in 0..images {
                     let (a0, o0) = lines[w[0] * images + m];
                     let (a1, o1) = lines[w[1] * images + m];
-                    senders[w[1] * images + m].shared_end = if key(&a1) == key(&o0) {
+                    senders[w[1] * images + m].shared_end = if bits(&a1) == bits(&o0) {
                         Some(End::Inboard)
-                    } else if key(&o1) == key(&a0) {
+                    } else if bits(&o1) == bits(&a0) {
                         Some(End::Outboard)
                     } else {
                         None
@@ -401,6 +400,11 @@ impl Lattice {
     }
 }
 
+/// A point bit for bit: doublet-line ends are the same point only when computed alike.
+fn bits(p: &[f64; 3]) -> [u64; 3] {
+    p.map(f64::to_bits)
+}
+
 /// The longest chain of [`chains`]: the chains are the units of parallel work.
 const MAX_CHAIN: usize = 16;
 
@@ -410,15 +414,14 @@ const MAX_CHAIN: usize = 16;
 /// neighbours is evaluated once ([`super::pair`]).
 fn chains(lines: &[([f64; 3], [f64; 3])]) -> Vec<Vec<usize>> {
     let n = lines.len();
-    let key = |p: &[f64; 3]| p.map(f64::to_bits);
     let mut starting_at = HashMap::new();
     for (j, (a, _)) in lines.iter().enumerate() {
-        starting_at.entry(key(a)).or_insert(j);
+        starting_at.entry(bits(a)).or_insert(j);
     }
     let mut next = vec![None; n];
     let mut has_previous = vec![false; n];
     for (j, (_, o)) in lines.iter().enumerate() {
-        if let Some(&after) = starting_at.get(&key(o)) {
+        if let Some(&after) = starting_at.get(&bits(o)) {
             if after != j && !has_previous[after] {
                 next[j] = Some(after);
                 has_previous[after] = true;

@@ -15,7 +15,7 @@
 use num_complex::Complex64 as c64;
 use std::f64::consts::PI;
 
-use super::integrate::{line_integrals, station_weights};
+use super::integrate::{line_integrals, station_fractions, station_weights};
 use super::kernel::{KernelStation, Series};
 use super::lanes::{select, splat, C4, F4};
 use super::lattice::{ReceiverLanes, Sender};
@@ -164,11 +164,7 @@ impl<const N: usize> PairSide<N> {
         let cos_rel = r.cos_g * s.cos_g + r.sin_g * s.sin_g;
         let sin_rel = r.sin_g * s.cos_g - r.cos_g * s.sin_g;
         let e = s.e;
-        let fractions: &[f64] = if N == 5 {
-            &[-1.0, -0.5, 0.0, 0.5, 1.0]
-        } else {
-            &[-1.0, 0.0, 1.0]
-        };
+        let fractions = station_fractions(N);
         let ints = line_integrals(ybar, zbar, e, N == 3);
         self.nonplanar = !ints.coplanar.all();
         // Increments without K2 serve only a pair that needs none.
