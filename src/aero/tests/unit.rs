@@ -142,20 +142,12 @@ fn station_weights_integrate_polynomials_against_quadrature() {
         };
         let (a1, a2) = (weighted(&ints.j), weighted(&ints.g));
         for (l, &(y, z)) in points.iter().enumerate() {
-            let num1 = simpson(
-                |eta| c64::new(poly(eta) / ((y - eta).powi(2) + z * z), 0.0),
-                -e,
-                e,
-                400_000,
-            )
-            .re;
-            let num2 = simpson(
-                |eta| c64::new(poly(eta) / ((y - eta).powi(2) + z * z).powi(2), 0.0),
-                -e,
-                e,
-                400_000,
-            )
-            .re;
+            // int P / r^(2 power), r^2 = (y - eta)^2 + z^2.
+            let quadrature = |power: i32| {
+                let f = |eta: f64| poly(eta) / ((y - eta).powi(2) + z * z).powi(power);
+                simpson(|eta| c64::new(f(eta), 0.0), -e, e, 400_000).re
+            };
+            let (num1, num2) = (quadrature(1), quadrature(2));
             let (a1, a2) = (a1.to_array()[l], a2.to_array()[l]);
             assert!(
                 (a1 - num1).abs() < 1e-7 * num1.abs().max(1.0),
