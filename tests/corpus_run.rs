@@ -30,6 +30,15 @@
 //!   summaries list each k's roots sorted rather than followed mode by mode, so they are not
 //!   compared (a match then says "flutter not compared").
 //!
+//! - element forces (statics): the reference's FORCES tables of CBAR, CBEAM, CROD, CONROD,
+//!   QUAD4, TRIA3, CBUSH and CELAS1-4 (`forces` of the reference JSON), element by element;
+//!   per column group (moments, shears, axial force, torque; membrane forces, moments;
+//!   the shells' transverse shear forces are not compared, see `force_row`), error = max |ours - theirs| over the group / the group's largest
+//!   reference value (at least 1e-3 of the table's largest; a shell's membrane forces at
+//!   least 6 M / t, its moments at least N t / 6, as they give the same fibre stress); pass
+//!   at 2 %. A reference table that is round-off of a zero answer is not compared
+//!   (`ROUND_OFF_FORCES`, with the reason).
+//!
 //! Stresses are not compared: the references hold no stress tables.
 //!
 //! The status of a deck, one of (numbers masked as `N` in error messages, as tests/corpus.rs
@@ -41,7 +50,7 @@
 //! - `runs, no comparable table: <why>`: it ran and nothing could be compared (the reference
 //!   has no table, or no subcase in common);
 //! - `differs: <the first comparison that fails, in the order eigenvalues, displacements,
-//!   flutter>`, e.g. `differs: frequency mode 3 2.1 % (ours 12.30 Hz, ref 12.56 Hz)`;
+//!   forces, flutter>`, e.g. `differs: frequency mode 3 2.1 % (ours 12.30 Hz, ref 12.56 Hz)`;
 //! - `match (worst E)`: everything compared passes, E the largest error (`< 1e-6` below the
 //!   references' printing precision).
 //!
@@ -72,6 +81,20 @@ use smartase::diag::{Diagnostics, Severity};
 const FREQUENCY_TOL: f64 = 0.01;
 /// Displacements pass within 2 %.
 const DISPLACEMENT_TOL: f64 = 0.02;
+/// Element forces pass within 2 % (of each group's scale, see `compare_forces`).
+const FORCE_TOL: f64 = 0.02;
+/// A force group is measured at least against this fraction of its table's largest value
+/// (the groups of a table are in different units, but a group of round-off zeros is noise).
+const FORCE_FLOOR: f64 = 1e-3;
+/// Reference force tables that are round-off of an exact zero, not compared: (deck, subcase,
+/// why).
+const ROUND_OFF_FORCES: &[(&str, u64, &str)] = &[(
+    "nastran95/inp/d01101a.inp",
+    1,
+    "a cantilever heated along its length is statically determinate and carries no load; \
+     NASTRAN-95 prints its single-precision round-off (shears up to 0.81 against 23.5 in \
+     subcase 2)",
+)];
 /// Flutter velocity and frequency pass within 2 %.
 const FLUTTER_TOL: f64 = 0.02;
 /// A reference mode below this fraction of the table's largest frequency is a rigid-body mode.
@@ -422,6 +445,181 @@ fn compare_displacements(
     }
 }
 
+/// The column groups of a printed force row (scripts/corpus/force_tables.py) and our record's
+/// values in that order.
+fn force_row(
+    kind: &str,
+    rec: &Value,
+) -> Option<(Vec<(&'static str, std::ops::Range<usize>)>, Vec<f64>)> {
+    let list = |k: &str| -> Vec<f64> {
+        rec[k]
+            .as_array()
+            .map(|a| a.iter().map(|x| x.as_f64().unwrap_or(f64::NAN)).collect())
+            .unwrap_or_default()
+    };
+    let one = |k: &str| rec[k].as_f64().unwrap_or(f64::NAN);
+    if rec["type"].as_str()? != kind {
+        return None;
+    }
+    Some(match kind {
+        "BAR" | "BEAM" => (
+            vec![
+                ("moments", 0..4),
+                ("shears", 4..6),
+                ("axial force", 6..7),
+                ("torque", 7..8),
+            ],
+            [
+                list("moment_a"),
+                list("moment_b"),
+                list("shear"),
+                vec![one("axial"), one("torque")],
+            ]
+            .concat(),
+        ),
+        "ROD" | "CONROD" => (
+            vec![("axial force", 0..1), ("torque", 1..2)],
+            vec![one("axial"), one("torque")],
+        ),
+        // The transverse shear forces are not compared: ours are G_s gamma at the centre (0
+        // without MID3), NASTRAN's come from its own recovery (issue 16).
+        "QUAD4" | "TRIA3" => (
+            vec![("membrane forces", 0..3), ("moments", 3..6)],
+            [list("membrane"), list("moment"), list("shear")].concat(),
+        ),
+        "BUSH" => (
+            vec![("forces", 0..3), ("moments", 3..6)],
+            [list("force"), list("moment")].concat(),
+        ),
+        k if k.starts_with("ELAS") => (vec![("forces", 0..1)], vec![one("force")]),
+        _ => return None,
+    })
+}
+
+/// Element forces (statics): per reference table (subcase, element type), every element by
+/// ID; per column group (a bar's moments, shears, axial force, torque; a shell's membrane
+/// forces and moments), error = max |ours - theirs| / max |theirs| over the
+/// group, the scale at least `FORCE_FLOOR` times the table's largest value, and for shells
+/// the membrane forces' at least 6 M / t and the moments' at least N t / 6 (the same fibre
+/// stress; t our section's thickness); pass at 2 %. A reference element missing from ours
+/// (or of another type) is a difference.
+fn compare_forces(ours: &Value, reference: &Value, items: &mut Vec<Item>, why: &mut Vec<String>) {
+    let Some(tables) = reference["forces"].as_array() else {
+        return;
+    };
+    let subcases = our_subcases(ours);
+    let mut ids: Vec<u64> = tables
+        .iter()
+        .filter_map(|t| t["subcase"].as_u64())
+        .collect();
+    ids.sort_unstable();
+    ids.dedup();
+    for t in tables {
+        let id = t["subcase"].as_u64().unwrap_or(1);
+        let kind = t["type"].as_str().unwrap_or("");
+        let deck = reference["deck"].as_str().unwrap_or("");
+        if ROUND_OFF_FORCES
+            .iter()
+            .any(|&(d, sc, _)| d == deck && sc == id)
+        {
+            continue;
+        }
+        let Some(sc) = pair(&subcases, id, ids.len()) else {
+            why.push(format!("no subcase {id} of ours for the {kind} forces"));
+            continue;
+        };
+        let Some(elements) = t["elements"].as_object() else {
+            continue;
+        };
+        let mut rows = Vec::new();
+        let mut missing = 0usize;
+        for (eid, r) in elements {
+            let r: Vec<f64> = r
+                .as_array()
+                .map(|a| a.iter().map(|x| x.as_f64().unwrap_or(0.0)).collect())
+                .unwrap_or_default();
+            match force_row(kind, &sc["forces"][eid.as_str()]) {
+                Some((groups, o)) if o.len() == r.len() => rows.push((eid, groups, o, r)),
+                _ => missing += 1,
+            }
+        }
+        if missing > 0 {
+            items.push(Item {
+                err: None,
+                pass: false,
+                text: format!(
+                    "forces subcase {id} {kind}: {missing} of {} reference elements missing from ours",
+                    elements.len()
+                ),
+                detail: String::new(),
+            });
+        }
+        let Some((_, groups, _, _)) = rows.first() else {
+            continue;
+        };
+        let groups = groups.clone();
+        let largest = rows
+            .iter()
+            .flat_map(|(_, _, _, r)| r.iter().map(|x| x.abs()))
+            .fold(0.0, f64::max);
+        let size_of = |range: &std::ops::Range<usize>| {
+            rows.iter()
+                .flat_map(|(_, _, _, r)| r[range.clone()].iter().map(|x| x.abs()))
+                .fold(0.0, f64::max)
+        };
+        // A shell's membrane forces and moments are judged by the fibre stresses they make:
+        // N against at least 6 M / t, M against at least N t / 6.
+        let shell = matches!(kind, "QUAD4" | "TRIA3");
+        let t = sc["forces"][rows[0].0.as_str()]["thickness"]
+            .as_f64()
+            .unwrap_or(0.0);
+        let (n_size, m_size) = if shell {
+            (size_of(&(0..3)), size_of(&(3..6)))
+        } else {
+            (0.0, 0.0)
+        };
+        let mut worst: Option<(f64, &str, String)> = None;
+        for (name, range) in &groups {
+            let size = size_of(range);
+            let mut scale = size.max(FORCE_FLOOR * largest);
+            if shell && t > 0.0 {
+                match range.start {
+                    0 => scale = scale.max(6.0 * m_size / t),
+                    3 => scale = scale.max(n_size * t / 6.0),
+                    _ => {}
+                }
+            }
+            for (eid, _, o, r) in &rows {
+                for k in range.clone() {
+                    let d = (o[k] - r[k]).abs();
+                    let e = if d.is_nan() {
+                        f64::INFINITY
+                    } else if scale > 0.0 {
+                        d / scale
+                    } else if d == 0.0 {
+                        0.0
+                    } else {
+                        f64::INFINITY
+                    };
+                    if worst.as_ref().is_none_or(|w| e > w.0) {
+                        let at =
+                            format!("at {eid}[{k}]: ours {}, ref {}", sig(o[k], 4), sig(r[k], 4));
+                        worst = Some((e, name, at));
+                    }
+                }
+            }
+        }
+        if let Some((err, name, at)) = worst {
+            items.push(Item {
+                err: Some(err),
+                pass: err <= FORCE_TOL,
+                text: format!("forces subcase {id} {kind} {name} {}", percent(err)),
+                detail: at,
+            });
+        }
+    }
+}
+
 /// A flutter crossing: velocity (as the F06 prints it) and frequency in Hz.
 type Crossing = (f64, f64);
 /// Mach number and density ratio of a flutter table.
@@ -606,6 +804,7 @@ fn compare(ours: &Value, reference: &Value, length: f64) -> Outcome {
     let mut why = Vec::new();
     compare_eigenvalues(ours, reference, &mut items, &mut why);
     compare_displacements(ours, reference, length, &mut items, &mut why);
+    compare_forces(ours, reference, &mut items, &mut why);
     match ours["subcases"].as_array().filter(|s| s.len() > 1) {
         // SOL 145 with several subcases: each against the reference's subcase of its id.
         Some(subcases) => {
@@ -615,7 +814,7 @@ fn compare(ours: &Value, reference: &Value, length: f64) -> Outcome {
         }
         None => compare_flutter(ours, reference, &mut items, &mut why),
     }
-    let has_table = ["eigenvalues", "displacements", "flutter"]
+    let has_table = ["eigenvalues", "displacements", "flutter", "forces"]
         .iter()
         .any(|k| reference[k].as_array().is_some_and(|a| !a.is_empty()));
     let mut detail: Vec<String> = items

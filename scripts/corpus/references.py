@@ -28,7 +28,9 @@ What is extracted (tables printed by the solver, numbers as printed: a value pri
     "<ring>:h<harmonic>"; a table continued over several pages is one table;
   - FLUTTER SUMMARY tables of flutter decks, per point: subcase, point, Mach, density ratio,
     method, configuration and rows (KFREQ, 1/KFREQ, VELOCITY, DAMPING, FREQUENCY, complex
-    eigenvalue real and imaginary).
+    eigenvalue real and imaginary);
+  - element FORCES tables of statics decks (CBAR, CBEAM, CROD, CONROD, QUAD4, TRIA3, CBUSH,
+    CELAS1-4), per subcase and type: element id -> the printed values (force_tables.py).
 Eigenvector tables are skipped. The subcase of a table is the `SUBCASE n` of its page header;
 when the header prints none (NASTRAN-95 without SUBCASE statements, NX eigenvalue tables) it
 is taken from the case control echo when that holds at most one subcase (none: subcase 1), and
@@ -54,12 +56,14 @@ import subprocess
 import sys
 import tempfile
 
+import force_tables
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 
 IN_SCOPE_FAMILIES = ("statics", "modes", "flutter")
 INDEX_COLUMNS = ["deck", "kind", "program", "subcases", "eigenvalues", "displacement_grids",
-                 "flutter_points", "notes"]
+                 "flutter_points", "force_elements", "notes"]
 MYSTRAN_TIMEOUT = 600  # seconds per deck
 
 # --------------------------------------------------------------------------- numbers
@@ -167,6 +171,7 @@ class Parsed:
         self.eigen = []  # {subcase, subcase_printed, qualifier, modes: [...]}
         self.disp = []  # {subcase, subcase_printed, layout, points: {key: values}}
         self.flutter = []  # {subcase, ..., rows}
+        self.forces = []  # {subcase, subcase_printed, type, elements: {eid: values}}
         self.notes = []
         self.titles = collections.Counter()  # tables seen, by kind
         self.echo_subcases = []
@@ -279,6 +284,22 @@ def parse_output(path, family, mystran=False):
             state = ("flutter", {"subcase": sc, "subcase_printed": printed,
                                  "configuration": None, "table": None})
             continue
+        force_type = force_tables.table_type(line) if family == "statics" else None
+        if force_type is not None:
+            p.titles["force"] += 1
+            state = None
+            if force_type:
+                sc, printed = subcase_now()
+                table = next((t for t in p.forces
+                              if t["subcase"] == sc and t["type"] == force_type), None)
+                if table is None:
+                    table = {"subcase": sc, "subcase_printed": printed, "type": force_type,
+                             "elements": {}}
+                    p.forces.append(table)
+                state = ("force", {"type": force_type, "elements": table["elements"]})
+            else:
+                p.titles["force-not-read"] += 1
+            continue
         if state is not None and SPACED_TITLE_RE.match(line):
             # another table on the same page (e.g. OLOAD RESULTANT) ends this one
             state = None
@@ -336,6 +357,9 @@ def parse_output(path, family, mystran=False):
                 continue
             if len(toks) > 2 and is_int(toks[0]) and toks[1] in POINT_TYPES:
                 p.bad_rows["disp"] += 1
+            continue
+        if kind == "force":
+            force_tables.add_row(line, st, nums, is_int)
             continue
         if kind == "flutter":
             m = FLUTTER_CONFIG_RE.search(line)
@@ -468,6 +492,9 @@ def finish_notes(p, family):
         p.notes.append("displacement table of unknown layout not read (%d rows like '%s')" % (v, k))
     for kind, v in sorted(p.bad_rows.items()):
         p.notes.append("%d %s rows could not be read" % (v, kind))
+    if p.titles["force-not-read"]:
+        p.notes.append("%d element force table pages of other types not read" % (
+            p.titles["force-not-read"]))
     if family == "statics" and not p.disp:
         if p.titles["disp"] and not p.sort2_pages:
             p.notes.append("displacement table title seen but no rows read")
@@ -672,6 +699,10 @@ def to_json(deck_row, parsed, program, kind, detail, reference, ref_sha, extra=N
         d["rows"] = t["rows"]
         fl.append(d)
     doc["flutter"] = fl
+    doc["forces"] = [collections.OrderedDict([
+        ("subcase", t["subcase"]), ("subcase_printed", t["subcase_printed"]),
+        ("type", t["type"]), ("elements", t["elements"])])
+        for t in (parsed.forces if parsed else []) if t["elements"]]
     return doc
 
 
@@ -685,6 +716,7 @@ def index_row(doc, notes_extra=()):
     for t in doc.get("displacements", []):
         grids.update(t["points"])
     points = len(doc.get("flutter", []))
+    forces = sum(len(t["elements"]) for t in doc.get("forces", []))
     notes = list(doc.get("notes", [])) + list(notes_extra)
     q = [t["qualifier"] for t in doc.get("eigenvalues", []) if t["qualifier"]]
     if q:
@@ -693,7 +725,7 @@ def index_row(doc, notes_extra=()):
     if doc.get("error"):
         notes.insert(0, "failed: " + doc["error"])
     return [doc["deck"], doc["kind"], doc["program"], str(len(subcases)), str(eig),
-            str(len(grids)), str(points), "; ".join(notes)]
+            str(len(grids)), str(points), str(forces), "; ".join(notes)]
 
 
 # --------------------------------------------------------------------------- main

@@ -53,6 +53,8 @@ pub struct ScalarElement {
     pub value: ScalarValue,
     pub ends: Vec<ScalarEnd>,
     pub ge: f64,
+    /// The card's form, 1-4 (CELAS1 .. CELAS4, CMASS1 .. CMASS4): the force tables name it.
+    pub form: u8,
     pub card: CardId,
 }
 
@@ -130,6 +132,7 @@ impl ScalarElement {
             value,
             ends,
             ge,
+            form: if with_pid { 1 } else { 2 },
             card,
         }
     }
@@ -167,6 +170,7 @@ impl ScalarElement {
             value,
             ends,
             ge: 0.0,
+            form: if with_pid { 3 } else { 4 },
             card,
         }
     }

@@ -930,22 +930,25 @@ impl<'a> ElementBuilder<'a> {
         k: &mut Triplets,
         mm: &mut Triplets,
     ) -> Result<(), DofError> {
-        let v = match s.value {
-            ScalarValue::Value(v) => v,
-            ScalarValue::Pid(pid) => match self.m.properties.get(&pid) {
-                Some(Property::Scalar(p)) => p.value,
-                _ => {
-                    return Err(DofError::new(
-                        s.card,
-                        Some(3),
-                        format!("element {}: property {pid} is not a PELAS/PMASS", s.eid),
-                    ))
-                }
-            },
-        };
+        let v = self.scalar_value(s)?;
         let dof = |i: usize| s.ends.get(i).map(|e| (e.g, e.c));
         let target = if s.kind == ScalarKind::Spring { k } else { mm };
         target.add_scalar(self.g, dof(0), dof(1), v);
         Ok(())
+    }
+
+    /// A scalar element's K (CELAS) or M (CMASS): given on the element or by its PELAS/PMASS.
+    pub fn scalar_value(&self, s: &ScalarElement) -> Result<f64, DofError> {
+        match s.value {
+            ScalarValue::Value(v) => Ok(v),
+            ScalarValue::Pid(pid) => match self.m.properties.get(&pid) {
+                Some(Property::Scalar(p)) => Ok(p.value),
+                _ => Err(DofError::new(
+                    s.card,
+                    Some(3),
+                    format!("element {}: property {pid} is not a PELAS/PMASS", s.eid),
+                )),
+            },
+        }
     }
 }

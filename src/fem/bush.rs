@@ -35,6 +35,21 @@ pub fn bush_stiffness(
     Ok(b.transpose() * kd * b)
 }
 
+/// The bush forces and moments in the element axes (MSC's CBUSH force output), from the
+/// basic displacements of GA and GB (12; a grounded bush has GB's six zero):
+/// `F = k (N_B u_B - N_A u_A)`, positive in tension (GB moving away along x).
+pub fn bush_force(
+    xa: &Vector3<f64>,
+    xb: &Vector3<f64>,
+    r: &Matrix3<f64>,
+    p: &Vector3<f64>,
+    k: &[f64; 6],
+    u: &SMatrix<f64, 12, 1>,
+) -> [f64; 6] {
+    let d = spring_deflection(xa, xb, r, p) * u;
+    std::array::from_fn(|i| -k[i] * d[i])
+}
+
 /// The spring's deflection at P in element axes from the basic grid displacements (6 x 12):
 /// `N_A u_A - N_B u_B`, `N = diag(r, r) O(P - x)`.
 fn spring_deflection(
@@ -84,5 +99,26 @@ mod tests {
             u[j] = 1.0;
             assert!((m * u).norm() < 1e-14);
         }
+    }
+
+    /// A bush along x pulled at GB by `u_B = d` carries `K1 d` (tension positive); a
+    /// rigid rotation of both grids about the spring point carries nothing, while GB
+    /// alone rotating about z by `t` with the spring at mid-span (lever L/2) gives the
+    /// lateral force `K2 (L/2) t` at P and the moment `K6 t`.
+    #[test]
+    fn forces_are_tension_positive_and_follow_the_lever() {
+        let (xa, xb) = (Vector3::zeros(), Vector3::new(2.0, 0.0, 0.0));
+        let r = Matrix3::identity();
+        let k = [5.0, 3.0, 0.0, 0.0, 0.0, 7.0];
+        let p = Vector3::new(1.0, 0.0, 0.0);
+        let mut u = SMatrix::<f64, 12, 1>::zeros();
+        u[6] = 0.1;
+        let f = bush_force(&xa, &xb, &r, &p, &k, &u);
+        assert!((f[0] - 0.5).abs() < 1e-14 && f[1].abs() < 1e-14, "{f:?}");
+        let mut u = SMatrix::<f64, 12, 1>::zeros();
+        u[11] = 0.2; // GB rotates about z: P moves by -0.2 * 1.0 in y relative to GB
+        let f = bush_force(&xa, &xb, &r, &p, &k, &u);
+        assert!((f[1] - 3.0 * (-1.0) * 0.2).abs() < 1e-14, "{f:?}");
+        assert!((f[5] - 7.0 * 0.2).abs() < 1e-14, "{f:?}");
     }
 }

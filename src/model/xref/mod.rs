@@ -704,6 +704,8 @@ fn case_control(c: &mut Checker) {
             Element::Membrane(_) => "NASTRAN-95's membranes (CTRMEM, CQDMEM, CQDMEM1, CQDMEM2)",
             Element::Ring(_) => "NASTRAN-95's axisymmetric rings (CTRAPRG, CTRIARG)",
             Element::Cone(_) => "NASTRAN-95's conical shells (CCONEAX)",
+            Element::Bush(_) => "the bushes (CBUSH; their forces are)",
+            Element::Scalar(_) if !e.is_mass() => "the scalar springs (CELAS; their forces are)",
             _ => continue,
         };
         if !families.contains(&name) {
@@ -712,7 +714,7 @@ fn case_control(c: &mut Checker) {
     }
     families.sort_unstable();
     not_recovered(c, families, &["STRESS", "STRAIN"]);
-    // Element forces: the bars, rods and shells only.
+    // Element forces: the bars, rods, shells, bushes and scalar springs.
     let mut families: Vec<&str> = Vec::new();
     for e in m.elements.values() {
         let name = match e {
@@ -720,9 +722,7 @@ fn case_control(c: &mut Checker) {
             Element::Shear(_) => "the shear panels (CSHEAR)",
             Element::Membrane(_) => "NASTRAN-95's membranes",
             Element::Ring(_) => "NASTRAN-95's axisymmetric rings",
-            Element::Bush(_) => "the bushes (CBUSH)",
             Element::Genel(_) => "GENEL",
-            Element::Scalar(_) if !e.is_mass() => "the scalar springs (CELAS)",
             _ => continue,
         };
         if !families.contains(&name) {

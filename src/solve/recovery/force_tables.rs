@@ -1,7 +1,8 @@
 //! The F06 tables of element forces (case control FORCE / ELFORCE), in MSC's layout: CBAR
 //! (one line per element), CBEAM (one line per station, the ends), CROD / CONROD (two
-//! elements per line), QUAD4 / TRIA3 centre forces (one line per element; in the material
-//! axes, as the stress tables are). Signs and axes: [`super::lines`], [`super::shells`].
+//! elements per line), QUAD4 / TRIA3 centre forces (one line per element; in the element
+//! axes), CBUSH (one line per element, element axes), CELAS1-4
+//! (four elements per line). Signs and axes: [`super::lines`], [`super::shells`].
 
 use std::fmt::Write;
 
@@ -50,6 +51,17 @@ pub fn print(f: &mut F06, subcase: u32, r: &ElementStrains, mode: Option<&ModeLa
         if !shells.is_empty() {
             start(f);
             shell_table(f, tria, shells);
+        }
+    }
+    if !r.bushes.is_empty() {
+        start(f);
+        bush_table(f, &r.bushes);
+    }
+    for form in 1..=4 {
+        let springs: Vec<_> = r.springs.iter().filter(|x| x.form == form).collect();
+        if !springs.is_empty() {
+            start(f);
+            spring_table(f, form, &springs);
         }
     }
 }
@@ -171,5 +183,36 @@ fn shell_table(f: &mut F06, tria: bool, shells: Vec<(u32, &super::ShellForces)>)
             "{eid:>11}      {:<13} {:<13} {:<13}   {:<13} {:<13} {:<13}   {:<13} {}",
             v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]
         );
+    }
+}
+
+fn bush_table(f: &mut F06, bushes: &[super::BushResult]) {
+    f.heading("FORCES IN BUSH ELEMENTS (CBUSH)");
+    let t = &mut f.text;
+    let _ = writeln!(t, " ");
+    let _ = writeln!(t, "                  ELEMENT-ID        FORCE-X       FORCE-Y       FORCE-Z      MOMENT-X      MOMENT-Y      MOMENT-Z");
+    let floor = floor_of(bushes.iter().flat_map(|b| b.force));
+    for b in bushes {
+        let v = chopped(&b.force, floor);
+        let _ = writeln!(
+            t,
+            "0{:>27}      {:<13} {:<13} {:<13} {:<13} {:<13} {}",
+            b.eid, v[0], v[1], v[2], v[3], v[4], v[5]
+        );
+    }
+}
+
+fn spring_table(f: &mut F06, form: u8, springs: &[&super::SpringResult]) {
+    f.heading(&format!("FORCES IN SCALAR SPRINGS (CELAS{form})"));
+    let t = &mut f.text;
+    let _ = writeln!(t, "      ELEMENT         FORCE            ELEMENT         FORCE            ELEMENT         FORCE            ELEMENT         FORCE");
+    let _ = writeln!(t, "        ID.                              ID.                              ID.                              ID.");
+    let floor = floor_of(springs.iter().map(|s| s.force));
+    for line in springs.chunks(4) {
+        for s in line {
+            let v = chopped(&[s.force], floor);
+            let _ = write!(t, "{:>13}      {:<13}      ", s.eid, v[0]);
+        }
+        let _ = writeln!(t);
     }
 }

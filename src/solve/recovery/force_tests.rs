@@ -72,20 +72,48 @@ FORCE,1,2,,1000.,1.,0.,0.\nMOMENT,1,2,,6.,1.,0.,0.\nENDDATA\n",
 
 #[test]
 fn plate_strip_membrane_force_is_nx() {
-    // N_x = 2e4 N/m along x; in the material axes at angle theta: N11 = N c^2,
-    // N22 = N s^2, N12 = -N s c (as the stresses, times the thickness); no moments.
+    // N_x = 2e4 N/m along x: FX = N_x, FY = FXY = 0 in the element axes whatever the
+    // material angle (NASTRAN prints shell forces in the element axes); no moments.
     let deck = strip("PSHELL,1,1,0.002,1\nMAT1,1,7.+10,,0.3", "30.")
         .replace("STRAIN = ALL", "FORCE = ALL");
     let out = solve(&deck);
     let n = 2e4;
-    for (eid, theta) in [("1", 0.0f64), ("2", 30.0), ("3", 0.0), ("4", 180.0)] {
+    for eid in ["1", "2", "3", "4"] {
         let rec = &out["subcases"][0]["forces"][eid];
-        let (sn, cs) = theta.to_radians().sin_cos();
-        let want = [n * cs * cs, n * sn * sn, -n * sn * cs];
+        assert_eq!(rec["axes"], "element");
+        let want = [n, 0.0, 0.0];
         for k in 0..3 {
             let got = f(&rec["membrane"][k]);
             assert!((got - want[k]).abs() < 1e-8 * n, "{eid} N[{k}]: {got}");
             assert!(f(&rec["moment"][k]).abs() < 1e-8 * n, "{eid}: {rec}");
         }
     }
+}
+
+#[test]
+fn springs_in_series_carry_the_applied_load() {
+    // Two CELAS2 in series (k1 = 1000, k2 = 3000) grounded at grid 1's T1 and loaded by
+    // P = 600 at grid 3: each carries P; the first in tension from u1 - u2 < 0 means a
+    // force k (u1 - u2) = -P, as MSC prints it (F = K (U1 - U2)). A CELAS4 between two
+    // scalar points with an SLOAD carries the load with the same sign rule (and so does the
+    // CELAS1 from the second point to ground), and a CBUSH under a lateral load at GB
+    // carries it in FORCE-Y (MSC: F = K (U_B - U_A), cbush.f06 of pyNastran's unit decks).
+    let out = solve(
+        "SOL 101\nCEND\nSPC = 1\nLOAD = 1\nFORCE = ALL\nBEGIN BULK
+GRID,1,,0.,0.,0.,,23456\nGRID,2,,1.,0.,0.,,23456\nGRID,3,,2.,0.,0.,,23456
+CELAS2,1,1000.,1,1,2,1\nCELAS2,2,3000.,2,1,3,1\nSPC1,1,1,1
+FORCE,1,3,,600.,1.,0.,0.
+SPOINT,11,12\nCELAS4,5,50.,11,12\nCELAS1,6,9,12\nPELAS,9,25.\nSLOAD,1,11,-4.
+GRID,21,,0.,0.,5.,,13456\nGRID,22,,1.,0.,5.,,13456\nCBUSH,7,8,21,22,0.,1.,0.\nPBUSH,8,K,1.,200.,1.,1.,1.,1.
+FORCE,1,22,,7.,0.,1.,0.\nSPC1,1,2,21\nENDDATA\n",
+    );
+    let s = &out["subcases"][0]["forces"];
+    assert_eq!(s["1"]["type"], "ELAS2");
+    close(f(&s["1"]["force"]), -600.0, 1e-9, "spring 1");
+    close(f(&s["2"]["force"]), -600.0, 1e-9, "spring 2");
+    // SLOAD -4 at point 11: u11 - u12 = -4 / 50.
+    close(f(&s["5"]["force"]), -4.0, 1e-9, "CELAS4");
+    close(f(&s["6"]["force"]), -4.0, 1e-9, "CELAS1 to ground");
+    assert_eq!(s["7"]["type"], "BUSH");
+    close(f(&s["7"]["force"][1]), 7.0, 1e-9, "CBUSH FORCE-Y");
 }

@@ -84,7 +84,7 @@ fn shell_type(tria: bool) -> &'static str {
 /// `{ "EID": record }` of the element forces of `r` (layout in docs/results.md).
 pub fn force_records(r: &ElementStrains) -> Map<String, Value> {
     let mut out = Map::new();
-    let shell = |kind: &str, f: &super::ShellForces| json!({ "type": kind, "axes": "material", "membrane": f.membrane, "moment": f.moment, "shear": f.shear });
+    let shell = |kind: &str, f: &super::ShellForces| json!({ "type": kind, "axes": "element", "membrane": f.membrane, "moment": f.moment, "shear": f.shear, "thickness": f.thickness });
     for s in &r.shells {
         out.insert(s.eid.to_string(), shell(shell_type(s.tria), &s.forces));
     }
@@ -103,6 +103,18 @@ pub fn force_records(r: &ElementStrains) -> Map<String, Value> {
         out.insert(
             rod.eid.to_string(),
             json!({ "type": if rod.conrod { "CONROD" } else { "ROD" }, "axial": rod.force[0], "torque": rod.force[1] }),
+        );
+    }
+    for b in &r.bushes {
+        out.insert(
+            b.eid.to_string(),
+            json!({ "type": "BUSH", "axes": "element", "force": &b.force[..3], "moment": &b.force[3..] }),
+        );
+    }
+    for s in &r.springs {
+        out.insert(
+            s.eid.to_string(),
+            json!({ "type": format!("ELAS{}", s.form), "force": s.force }),
         );
     }
     out

@@ -20,6 +20,7 @@ use nalgebra::{DVector, Matrix3};
 use serde_json::{Map, Value};
 
 use crate::cards::case::{CaseControl, OutputSet, Subcase};
+use crate::cards::scalar::ScalarKind;
 use crate::dof::elements::ElementBuilder;
 use crate::dof::temperatures::SubcaseTemperatures;
 use crate::dof::thermal::{bar_free_displacement, recovery_thermal_strain, ThermalStrain};
@@ -41,6 +42,26 @@ pub struct ElementStrains {
     pub bars: Vec<BarResult>,
     /// CROD / CONROD.
     pub rods: Vec<RodResult>,
+    /// CBUSH (forces only).
+    pub bushes: Vec<BushResult>,
+    /// CELAS1-4 (forces only).
+    pub springs: Vec<SpringResult>,
+}
+
+/// CBUSH forces and moments at the spring point in the element axes, `k (u_B - u_A)`
+/// (MSC's FORCE-X .. MOMENT-Z).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BushResult {
+    pub eid: u32,
+    pub force: [f64; 6],
+}
+
+/// A scalar spring's force `k (u1 - u2)`; `form` 1-4 is the CELAS card it came from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpringResult {
+    pub eid: u32,
+    pub form: u8,
+    pub force: f64,
 }
 
 impl ElementStrains {
@@ -49,6 +70,8 @@ impl ElementStrains {
             && self.composites.is_empty()
             && self.bars.is_empty()
             && self.rods.is_empty()
+            && self.bushes.is_empty()
+            && self.springs.is_empty()
     }
 }
 
@@ -114,6 +137,29 @@ pub fn element_strains_at(
                 let u = basic_displacements(g, u_g, &r.g);
                 lines::rod(&builder, r, &u, axial).map(|x| out.rods.push(x))
             }
+            Some(Element::Bush(b)) => builder.bush_parts(b).map(|p| {
+                let mut u = nalgebra::SMatrix::<f64, 12, 1>::zeros();
+                let grids: Vec<u32> = std::iter::once(b.ga).chain(b.gb).collect();
+                u.rows_mut(0, 6 * grids.len())
+                    .copy_from(&basic_displacements(g, u_g, &grids));
+                let force = crate::fem::bush::bush_force(&p.xa, &p.xb, &p.r, &p.point, &p.k, &u);
+                out.bushes.push(BushResult { eid, force });
+            }),
+            Some(Element::Scalar(s)) if s.kind == ScalarKind::Spring => {
+                builder.scalar_value(s).map(|k| {
+                    let at = |i: usize| {
+                        s.ends
+                            .get(i)
+                            .and_then(|e| g.index((e.g, e.c)))
+                            .map_or(0.0, |j| u_g[j])
+                    };
+                    out.springs.push(SpringResult {
+                        eid,
+                        form: s.form,
+                        force: k * (at(0) - at(1)),
+                    });
+                })
+            }
             _ => Ok(()),
         };
         if let Err(e) = r {
@@ -146,6 +192,18 @@ impl ElementStrains {
                 .collect(),
             bars: self.bars.iter().filter(|x| keep(x.eid)).cloned().collect(),
             rods: self.rods.iter().filter(|x| keep(x.eid)).cloned().collect(),
+            bushes: self
+                .bushes
+                .iter()
+                .filter(|x| keep(x.eid))
+                .cloned()
+                .collect(),
+            springs: self
+                .springs
+                .iter()
+                .filter(|x| keep(x.eid))
+                .cloned()
+                .collect(),
         }
     }
 }
@@ -239,13 +297,17 @@ fn basic_displacements(g: &GSet, u_g: &[f64], grids: &[u32]) -> DVector<f64> {
     u
 }
 
-/// The elements an output request (STRAIN / STRESS / FORCE) covers, ascending; shells, bars and
-/// rods only.
+/// The elements an output request (STRAIN / STRESS / FORCE) covers, ascending; shells, bars,
+/// rods, bushes and scalar springs only (the last two have forces only).
 pub fn output_elements(m: &Model, req: Option<&OutputSet>, cc: &CaseControl) -> Vec<u32> {
     let all = m
         .elements
         .iter()
-        .filter(|(_, e)| matches!(e, Element::Shell(_) | Element::Bar(_) | Element::Rod(_)))
+        .filter(|(_, e)| match e {
+            Element::Shell(_) | Element::Bar(_) | Element::Rod(_) | Element::Bush(_) => true,
+            Element::Scalar(s) => s.kind == ScalarKind::Spring,
+            _ => false,
+        })
         .map(|(&id, _)| id);
     match req {
         None | Some(OutputSet::None) => Vec::new(),

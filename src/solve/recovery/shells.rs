@@ -4,10 +4,11 @@
 //! average, `G_s g / T` (not an interlaminar distribution), in the ply axes. With a thermal
 //! load the stresses are `Q (e - e_T)` (MID1's or the ply's expansion).
 //!
-//! Element forces (case control FORCE) per unit length in the same material axes:
+//! Element forces (case control FORCE) per unit length, formed in the material axes,
 //! `[N; M] = [A B; B D] ([e0; k] - [e0_T; k_T])` ([`crate::fem::strain::resultants`];
-//! the thermal part of a PCOMP summed over its plies, `int Q_bar e_T (1, z) dz`), with
-//! `M = int s z dz` (MSC's sign), and the transverse shear forces `Q = G_s g`.
+//! the thermal part of a PCOMP summed over its plies, `int Q_bar e_T (1, z) dz`), and the
+//! transverse shear forces `Q = G_s g`, then printed in the **element** axes with NASTRAN's
+//! moment sign `M = -int s z dz`.
 
 use nalgebra::{DVector, Vector2, Vector3, Vector6};
 
@@ -33,15 +34,18 @@ pub struct ShellResult {
     pub forces: ShellForces,
 }
 
-/// A shell's element forces per unit length, material axes (module doc).
+/// A shell's element forces per unit length, element axes (module doc).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ShellForces {
     /// Membrane forces `[FX, FY, FXY]`.
     pub membrane: [f64; 3],
-    /// Bending moments `[MX, MY, MXY]`.
+    /// Bending moments `[MX, MY, MXY]`, NASTRAN's sign: `-int sigma z dz`.
     pub moment: [f64; 3],
     /// Transverse shear forces `[QX, QY]`.
     pub shear: [f64; 2],
+    /// The section's thickness (a membrane force N and a moment M give the same fibre
+    /// stress when N = 6 M / t).
+    pub thickness: f64,
 }
 
 /// One ply of a PCOMP element, at its mid-plane, ply axes.
@@ -122,10 +126,21 @@ pub fn recover(
         }
     }
     let nm = resultants(sec, &rep.material) - thermal_nm;
+    // NASTRAN's moment sign: M = -int sigma z dz (MSC's and NASTRAN-95's force tables:
+    // the MX of NASTRAN-95's demo t01281a and the MY of MSC's static_solid_shell_bar.f06
+    // are the opposite of int sigma z dz for the same fibre stresses).
+    // Printed in the element axes, as NASTRAN prints them (MSC's default, PARAM OMID NO; the
+    // THETA = 45 CTRIA3s of NASTRAN-95's demo t01321a): resultants are stresses, turned
+    // from the material axes by T(theta)^T.
+    let t = strain_rotation(theta).transpose();
+    let n_el = t * Vector3::new(nm[0], nm[1], nm[2]);
+    let m_el = t * Vector3::new(nm[3], nm[4], nm[5]);
+    let q_el = shear_rotation(theta).transpose() * shear_force;
     let forces = ShellForces {
-        membrane: [nm[0], nm[1], nm[2]],
-        moment: [nm[3], nm[4], nm[5]],
-        shear: [shear_force[0], shear_force[1]],
+        membrane: [n_el[0], n_el[1], n_el[2]],
+        moment: [-m_el[0], -m_el[1], -m_el[2]],
+        shear: [q_el[0], q_el[1]],
+        thickness: sec.thickness,
     };
     if sec.plies.is_empty() {
         return Ok(Recovered::Homogeneous(ShellResult {
