@@ -8,6 +8,7 @@
 pub mod axisym;
 pub mod collect;
 pub mod coords;
+pub mod element_geometry;
 pub mod geometry;
 pub mod spline_geometry;
 pub mod summary;
@@ -263,6 +264,7 @@ impl Model {
         geometry::resolve(&mut model, deck, diags);
         xref::check(&model, deck, diags);
         spline_geometry::check(&model, deck, diags);
+        element_geometry::check(&model, deck, diags);
         model
     }
 

@@ -98,7 +98,9 @@ fn frame_from_axes<const N: usize>(
 
 /// CQUAD4 frame: normal along `(G3-G1) x (G4-G2)`; x axis bisecting the angle between the
 /// diagonal G1->G3 and the reversed diagonal G4->G2 (NASTRAN's bisector convention); the
-/// origin at the mean of the four grids, which lie at `+-h` from the mean plane.
+/// origin at the mean of the four grids, which lie at `+-h` from the mean plane. A corner of
+/// 180 degrees or more is not refused here ([`reflex_corner`] finds it): the CQUAD4 is formed
+/// while its Jacobian is positive at the integration points.
 pub fn quad_frame(x: &[Vector3<f64>; 4], axis: &MaterialAxis) -> Result<ShellFrame<4>, FemError> {
     let d13 = x[2] - x[0];
     let d24 = x[3] - x[1];
@@ -112,19 +114,29 @@ pub fn quad_frame(x: &[Vector3<f64>; 4], axis: &MaterialAxis) -> Result<ShellFra
     let n = nn.normalize();
     let ex = (d13 / d13.norm() - d24 / d24.norm()).normalize();
     let origin = (x[0] + x[1] + x[2] + x[3]) / 4.0;
-    let f = frame_from_axes(x, ex, n, origin, axis)?;
-    // Convexity: every corner must turn left about the normal.
-    for i in 0..4 {
-        let a = f.xy[(i + 1) % 4] - f.xy[i];
-        let b = f.xy[(i + 2) % 4] - f.xy[(i + 1) % 4];
-        if a.x * b.y - a.y * b.x <= 0.0 {
-            return Err(FemError::DegenerateGeometry(format!(
-                "CQUAD4 not convex (interior angle >= 180 deg at grid {})",
-                (i + 1) % 4 + 1
-            )));
-        }
+    frame_from_axes(x, ex, n, origin, axis)
+}
+
+/// Refuse a quadrilateral frame with an interior angle of 180 degrees or more (the grids
+/// projected on the mean plane), naming the element `what` (CQUAD8, say).
+pub fn require_convex(f: &ShellFrame<4>, what: &str) -> Result<(), FemError> {
+    match reflex_corner(&f.xy) {
+        Some(i) => Err(FemError::DegenerateGeometry(format!(
+            "{what} not convex (interior angle >= 180 deg at grid {})",
+            i + 1
+        ))),
+        None => Ok(()),
     }
-    Ok(f)
+}
+
+/// The first corner (0-based, G1..G4) of a counter-clockwise quadrilateral whose interior
+/// angle is 180 degrees or more, if any.
+pub fn reflex_corner(xy: &[Vector2<f64>; 4]) -> Option<usize> {
+    (0..4).map(|i| (i + 1) % 4).find(|&c| {
+        let a = xy[c] - xy[(c + 3) % 4];
+        let b = xy[(c + 1) % 4] - xy[c];
+        a.x * b.y - a.y * b.x <= 0.0
+    })
 }
 
 /// CTRIA3 frame: x from G1 to G2, normal along `(G2-G1) x (G3-G1)`, origin at G1.

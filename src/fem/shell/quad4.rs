@@ -33,7 +33,10 @@ fn point(xy: &[Vector2<f64>; 4], xi: f64, eta: f64) -> Result<Point, FemError> {
     let j = bilinear_jacobian(xy, &dn);
     let det = j.determinant();
     let ji = j.try_inverse().filter(|_| det > 0.0).ok_or_else(|| {
-        FemError::DegenerateGeometry("CQUAD4 with a non-positive Jacobian".into())
+        FemError::DegenerateGeometry(format!(
+            "CQUAD4 with a non-positive Jacobian at (xi, eta) = ({xi:.3}, {eta:.3}) (a concave \
+             or twisted quadrilateral)"
+        ))
     })?;
     let dn_xy = std::array::from_fn(|i| ji * dn[i]);
     Ok(Point { n, dn_xy, j, det })
@@ -150,8 +153,12 @@ pub(crate) fn local_stiffness(
     // The drilling tie theta_z - (v,x - u,y)/2 at the four corners (trapezoidal rule, weight
     // det J), as MSC Nastran's K6ROT: each grid's drilling rotation then follows the bilinear
     // in-plane rotation at that corner (plate.bdf's normal rotations match MSC's to 7 digits).
+    // A corner of 180 degrees or more has det J <= 0 there: its weight is nothing, so it is
+    // left out (the grid's drilling rotation gets no stiffness from this element).
     for (xi, eta) in CORNERS {
-        let p = point(&f.xy, xi, eta)?;
+        let Ok(p) = point(&f.xy, xi, eta) else {
+            continue;
+        };
         let r = drill_row::<4, 24>(&p.n, &p.dn_xy);
         k += r.transpose() * r * (es.drill * p.det);
     }

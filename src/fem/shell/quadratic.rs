@@ -26,7 +26,7 @@
 
 use nalgebra::{DMatrix, Matrix2, SMatrix, Vector2, Vector3};
 
-use super::geometry::{quad_frame, tria_frame, ShellFrame};
+use super::geometry::{quad_frame, require_convex, tria_frame, ShellFrame};
 use super::kernel::{
     drill_row, element_section, mass_per_area_at, membrane_bending_rows, node_blocks,
     translational_mass, ElementSection,
@@ -185,7 +185,9 @@ fn frame<const N: usize>(el: &QuadraticShell) -> Result<ShellFrame<N>, FemError>
     };
     Ok(if el.corner_count() == 4 {
         let c = [el.corners[0], el.corners[1], el.corners[2], el.corners[3]];
-        quad_frame(&c, &el.material_axis)?.with_nodes(&nodes)
+        let f = quad_frame(&c, &el.material_axis)?;
+        require_convex(&f, "CQUAD8")?;
+        f.with_nodes(&nodes)
     } else {
         let c = [el.corners[0], el.corners[1], el.corners[2]];
         tria_frame(&c, &el.material_axis)?.with_nodes(&nodes)
