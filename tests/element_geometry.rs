@@ -5,7 +5,8 @@
 //!   G2 field, and passes the membrane patch test: under a uniform stress `sigma_x` (its edge
 //!   tractions lumped to the corners) every grid moves as `u = sigma x / E`,
 //!   `v = -nu sigma y / E` (plane stress, exact for any element that passes the patch test);
-//! - a CSHEAR of that shape is refused at the G2 field, as NASTRAN-95's USER FATAL 2027.
+//! - a CSHEAR of that shape is refused when it is formed, at the G2 field, as NASTRAN-95's
+//!   USER FATAL 2027.
 
 mod common;
 
@@ -86,10 +87,21 @@ fn straight_corner_cshear_is_refused_at_its_grid() {
         "SOL 101\nCEND\nBEGIN BULK\n{GRIDS}CSHEAR,10,20,1,2,3,4\nPSHEAR,20,30,0.1\n\
          MAT1,30,{E:?},,{NU:?}\nENDDATA\n"
     );
-    let (d, text) = diagnostics(&text);
+    let mut d = Diagnostics::default();
+    let deck = read_deck_str("shear.bdf", &text, &root().join("decks"), &mut d);
+    let m = Model::build(&deck, Unsupported::Error, &mut d);
+    assert!(!d.has_errors(), "{:?}", d.list);
+    let errors = smartase::solve::run(&m, &deck).err().expect("refused");
+    let e = errors
+        .iter()
+        .find(|x| x.message.contains("interior angle at G2"))
+        .unwrap_or_else(|| panic!("{errors:?}"));
+    assert_eq!(e.severity, Severity::Error);
+    let s = e.labels[0].span;
     assert_eq!(
-        labelled(&d, &text, "model::element-geometry"),
-        (Severity::Error, "2".to_string())
+        &text[s.start as usize..s.end as usize],
+        "2",
+        "at the G2 field"
     );
 }
 

@@ -15,6 +15,15 @@ use crate::fem::membrane::{Membrane, MembraneFormulation};
 use crate::fem::shear_panel::ShearPanel;
 use crate::model::{Material, Model, Property};
 
+/// The field of the grid at a corner the element library refuses (G1..G4 are fields 4..7 of
+/// CSHEAR and of the membranes).
+fn corner_field(e: &crate::fem::FemError) -> Option<usize> {
+    match e {
+        crate::fem::FemError::ReflexCorner { corner } => Some(4 + corner),
+        _ => None,
+    }
+}
+
 fn x(m: &Model, id: u32) -> Vector3<f64> {
     m.grid_xyz.get(&id).copied().unwrap_or_default()
 }
@@ -112,8 +121,9 @@ pub fn assemble_shear(
     mm: &mut Triplets,
 ) -> Result<(), DofError> {
     let panel = shear_panel(m, s)?;
-    let err =
-        |e: crate::fem::FemError| DofError::new(s.card, None, format!("element {}: {e}", s.eid));
+    let err = |e: crate::fem::FemError| {
+        DofError::new(s.card, corner_field(&e), format!("element {}: {e}", s.eid))
+    };
     let kel = crate::fem::shear_panel::shear_panel_stiffness(&panel).map_err(err)?;
     let mel = crate::fem::shear_panel::shear_panel_mass(&panel).map_err(err)?;
     k.add_grids(g, &s.g, &kel);
@@ -131,8 +141,9 @@ pub fn assemble_membrane(
     mm: &mut Triplets,
 ) -> Result<(), DofError> {
     let el = membrane(b, m, e)?;
-    let err =
-        |x: crate::fem::FemError| DofError::new(e.card, None, format!("element {}: {x}", e.eid));
+    let err = |x: crate::fem::FemError| {
+        DofError::new(e.card, corner_field(&x), format!("element {}: {x}", e.eid))
+    };
     let kel = crate::fem::membrane::membrane_stiffness(&el).map_err(err)?;
     let mel = crate::fem::membrane::membrane_mass(&el).map_err(err)?;
     k.add_grids(g, &e.g, &kel);

@@ -18,6 +18,14 @@ pub enum FemError {
     /// parallel to the bar axis, ...).
     #[error("degenerate element geometry: {0}")]
     DegenerateGeometry(String),
+    /// A membrane or shear panel (translations only) with an interior angle of 180 degrees or
+    /// more at `corner` (0-based, G1..G4): it cannot be formed (NASTRAN-95 USER FATAL 2027).
+    #[error(
+        "degenerate element geometry: interior angle at G{} is 180 degrees or more (NASTRAN-95 \
+         refuses it too, USER FATAL 2027)",
+        corner + 1
+    )]
+    ReflexCorner { corner: usize },
     /// Condensing the released (pinned) DOFs met a singular block: the releases form a
     /// mechanism. `dof` is the element DOF index (0..12, element coordinates, end A first).
     #[error("pin flags release a mechanism: singular released block at element DOF {dof}")]

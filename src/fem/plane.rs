@@ -74,10 +74,9 @@ pub fn plane_frame<const N: usize>(x: &[Vector3<f64>; N]) -> Result<PlaneFrame<N
         let a = xy[(i + 1) % N] - xy[i];
         let b = xy[(i + 2) % N] - xy[(i + 1) % N];
         if a.x * b.y - a.y * b.x <= 1e-12 * scale * scale {
-            return Err(FemError::DegenerateGeometry(format!(
-                "interior angle at G{} is 180 degrees or more",
-                (i + 1) % N + 1
-            )));
+            return Err(FemError::ReflexCorner {
+                corner: (i + 1) % N,
+            });
         }
     }
     let warp = h.iter().fold(0.0f64, |w, hi| w.max(hi.abs())) / area.sqrt();

@@ -10,10 +10,11 @@
 //!   A corner so re-entrant that the Jacobian is not positive at a Gauss point is refused when
 //!   the element is formed. NASTRAN-95 refuses the straight corner (USER FATAL 2224, no normal
 //!   at that corner in Q4NRMD).
-//! - CSHEAR: an error at the grid of that corner, as NASTRAN-95's USER FATAL 2027 (SHEARD):
-//!   the edge shear flows of a panel with a straight corner cannot be in equilibrium but
-//!   along that side (the panel would be a rod), and MSC's CSHEAR needs all angles below 180
-//!   degrees too.
+//!
+//! A CSHEAR with such a corner is refused when it is formed ([`crate::fem::plane`]), at the
+//! field of that grid, as NASTRAN-95's USER FATAL 2027 (SHEARD): the edge shear flows of a
+//! panel with a straight corner cannot be in equilibrium but along that side (the panel would
+//! be a rod), and MSC's CSHEAR needs all angles below 180 degrees too.
 
 use nalgebra::{Vector2, Vector3};
 
@@ -53,11 +54,10 @@ fn interior_angle(xy: &[Vector2<f64>; 4], c: usize) -> f64 {
 
 pub fn check(m: &Model, deck: &Deck, diags: &mut Diagnostics) {
     for e in m.elements.values() {
-        let (eid, grids, card, shear) = match e {
+        let (eid, grids, card) = match e {
             Element::Shell(s) if s.g.len() == 4 => {
-                (s.eid, [s.g[0], s.g[1], s.g[2], s.g[3]], s.card, false)
+                (s.eid, [s.g[0], s.g[1], s.g[2], s.g[3]], s.card)
             }
-            Element::Shear(s) => (s.eid, s.g, s.card, true),
             _ => continue,
         };
         let Some(x) = grids
@@ -82,14 +82,10 @@ pub fn check(m: &Model, deck: &Deck, diags: &mut Diagnostics) {
             grids[c]
         );
         let at = raw.field_span(4 + c);
-        diags.push(if shear {
-            Diagnostic::error("model::element-geometry", format!("{what}; a shear panel needs every interior angle below 180 degrees"))
-                .label(at, "180 degrees or more here")
-                .help("NASTRAN-95 stops here too (USER FATAL 2027); split the panel, or model it with CQUAD4/CTRIA3")
-        } else {
+        diags.push(
             Diagnostic::warning("model::element-geometry", format!("{what} (not convex): it is formed from its 2x2 Gauss points, as MYSTRAN forms it; that grid gets no drilling stiffness from it"))
                 .label(at, "180 degrees or more here")
-                .help("MSC's GEOMCHECK warns beyond Q4_IAMAX = 150 degrees; NASTRAN-95 refuses this element (USER FATAL 2224). Split it into two CTRIA3")
-        });
+                .help("MSC's GEOMCHECK warns beyond Q4_IAMAX = 150 degrees; NASTRAN-95 refuses this element (USER FATAL 2224). Split it into two CTRIA3"),
+        );
     }
 }
