@@ -18,6 +18,10 @@
 //!   functions between the corners (stiffness and mass at each integration point: membrane and
 //!   transverse shear as `t`, bending as `t^3`, 12I/T^3 and TS/T kept). With a PCOMP the
 //!   corner thicknesses have no effect (a warning).
+//! - CQUAD4 `G1..G4` in order around the element. An interior angle of 180 degrees or more
+//!   (a grid on the line of its neighbours, a re-entrant corner) is a warning at that grid
+//!   (MSC's GEOMCHECK only warns; MYSTRAN forms such elements): the element is formed while
+//!   its Jacobian is positive at the 2x2 Gauss points, else it is refused.
 //!
 //! Example: `CQUAD4, 7, 1, 11, 12, 13, 14` with continuation `, , , 0.02, 0.01, 0.01, 0.02`
 //! (tapered from 0.02 at G1, G4 to 0.01 at G2, G3).
