@@ -39,8 +39,9 @@
 //!   is a harmonic `n` or a sequence `SnTm` (n through m).
 //! - `SPCAX`: components C of harmonic HID of ring RID constrained to V, in SPC set SID (as
 //!   an SPC of the harmonic point; HID as on FORCEAX).
-//! - Not read yet (the "card is not supported" error): CTRAPAX, CTRIAAX, PTRAPAX, PTRIAAX,
-//!   PRESAX, SECTAX, MPCAX, OMITAX, SUPAX, TEMPAX.
+//! - The harmonic solid rings CTRAPAX, CTRIAAX (PTRAPAX, PTRIAAX) and PRESAX: see their
+//!   section.
+//! - Not read yet (the "card is not supported" error): SECTAX, MPCAX, OMITAX, SUPAX, TEMPAX.
 
 use super::load::{LoadDirection, PointLoad, PointLoadKind};
 use super::reader::{CardReader, Components};

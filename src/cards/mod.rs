@@ -64,6 +64,7 @@ pub mod reader;
 pub mod rfa;
 pub mod rigid;
 pub mod ring;
+pub mod ringax;
 pub mod scalar;
 pub mod spc;
 pub mod spline;
@@ -100,6 +101,9 @@ pub enum Card {
     Pointax(axisym::Pointax),
     Cone(axisym::CConeax),
     PConeax(axisym::PConeax),
+    RingAx(ringax::CRingax),
+    PRingax(ringax::PRingax),
+    Presax(ringax::Presax),
     Deform(deform::Deform),
     PMembrane(membrane::PMembrane),
     Bush(cbush::CBush),
@@ -200,6 +204,7 @@ pub const SUPPORTED: &[&str] = &[
     "CELAS4", "CMASS3", "CMASS4", "CHEXA1", "CHEXA2", "CIHEX1", "CIHEX2", "CIHEX3", "PIHEX",
     "PLOAD3", "MAT6", "GENEL", "CTRAPRG", "CTRIARG", "DEFORM", "AXIC", "RINGAX", "POINTAX",
     "CCONEAX", "PCONEAX", "FORCEAX", "MOMAX", "SPCAX", "CQUAD8", "CTRIA6", "CTRIM6", "PTRIM6",
+    "CTRAPAX", "CTRIAAX", "PTRAPAX", "PTRIAAX", "PRESAX",
 ];
 
 /// The result of reading one raw card.
@@ -334,6 +339,11 @@ pub fn parse_card(
         "SPCAX" => vec![Card::Spc(axisym::parse_spcax(r, id))],
         "CCONEAX" => vec![Card::Cone(axisym::CConeax::parse(r, id))],
         "PCONEAX" => vec![Card::PConeax(axisym::PConeax::parse(r, id))],
+        "CTRAPAX" => vec![Card::RingAx(ringax::CRingax::parse(r, id, 4))],
+        "CTRIAAX" => vec![Card::RingAx(ringax::CRingax::parse(r, id, 3))],
+        "PTRAPAX" => vec![Card::PRingax(ringax::PRingax::parse(r, id, "PTRAPAX"))],
+        "PTRIAAX" => vec![Card::PRingax(ringax::PRingax::parse(r, id, "PTRIAAX"))],
+        "PRESAX" => vec![Card::Presax(ringax::Presax::parse(r, id))],
         "FORCEAX" | "MOMAX" => {
             let kind = if raw.name == "FORCEAX" {
                 load::PointLoadKind::Force

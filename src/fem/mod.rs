@@ -40,6 +40,7 @@ pub mod point;
 pub mod pressure;
 pub mod quadrature;
 pub mod ring;
+pub mod ring_harmonic;
 pub mod rod;
 pub mod section;
 pub mod shear_panel;

@@ -47,10 +47,13 @@ pub struct Ring {
 }
 
 /// The prepared element: polynomial terms, Gauss points, the map a = Gamma^-1 q.
-struct Prepared {
-    n: usize,
+pub(super) struct Prepared {
+    pub(super) n: usize,
     /// (r, z - zmin, weight including |J|).
-    points: Vec<(f64, f64, f64)>,
+    pub(super) points: Vec<(f64, f64, f64)>,
+    /// The corners' r (nearly vertical sides made vertical) and z - zmin.
+    pub(super) r: Vec<f64>,
+    pub(super) z: Vec<f64>,
     /// Gamma^-1 (2n x 2n), core-modified.
     g_inv: DMatrix<f64>,
     /// Gamma^-1 before the core modification (temperature interpolation).
@@ -59,7 +62,7 @@ struct Prepared {
 }
 
 /// The monomials of one displacement component at (r, z).
-fn terms(n: usize, r: f64, z: f64) -> Vec<f64> {
+pub(super) fn terms(n: usize, r: f64, z: f64) -> Vec<f64> {
     if n == 4 {
         vec![1.0, r, z, r * z]
     } else {
@@ -68,7 +71,7 @@ fn terms(n: usize, r: f64, z: f64) -> Vec<f64> {
 }
 
 /// d/dr and d/dz of [`terms`].
-fn terms_dr_dz(n: usize, r: f64, z: f64) -> (Vec<f64>, Vec<f64>) {
+pub(super) fn terms_dr_dz(n: usize, r: f64, z: f64) -> (Vec<f64>, Vec<f64>) {
     if n == 4 {
         (vec![0.0, 1.0, 0.0, z], vec![0.0, 0.0, 1.0, r])
     } else {
@@ -80,7 +83,7 @@ fn geometry_error(msg: impl Into<String>) -> FemError {
     FemError::DegenerateGeometry(msg.into())
 }
 
-fn prepare(ring: &Ring) -> Result<Prepared, FemError> {
+pub(super) fn prepare(ring: &Ring) -> Result<Prepared, FemError> {
     let n = ring.r.len();
     if !(n == 3 || n == 4) || ring.z.len() != n {
         return Err(geometry_error("a ring element has 3 or 4 grids"));
@@ -177,6 +180,8 @@ fn prepare(ring: &Ring) -> Result<Prepared, FemError> {
     Ok(Prepared {
         n,
         points,
+        r,
+        z,
         g_inv,
         g_inv_full,
         zmin,
@@ -256,7 +261,7 @@ pub(crate) fn gauss_legendre_n(n: usize) -> (Vec<f64>, Vec<f64>) {
 }
 
 /// The 4 x 4 elastic matrix in (e_r, e_theta, e_z, g_rz), turned by TH.
-fn elastic(ring: &Ring) -> Result<Matrix4<f64>, FemError> {
+pub(super) fn elastic(ring: &Ring) -> Result<Matrix4<f64>, FemError> {
     let RingMaterial { e, nu, g, .. } = ring.mat;
     let den = (1.0 + nu) * (1.0 - 2.0 * nu);
     if e.is_nan() || e <= 0.0 || g.is_nan() || g <= 0.0 || den.is_nan() || den <= 0.0 {

@@ -20,6 +20,8 @@ pub struct Axisym {
     pub axic: Option<Axic>,
     pub rings: BTreeMap<u32, Ringax>,
     pub points: BTreeMap<u32, Pointax>,
+    /// PRESAX cards (turned into harmonic point loads by [`expand`]).
+    pub presax: Vec<crate::cards::ringax::Presax>,
 }
 
 impl Axisym {
@@ -146,6 +148,7 @@ pub fn expand(m: &mut Model, deck: &Deck, diags: &mut Diagnostics) {
         );
     }
     m.grids = grids;
+    presax_loads(m, deck, axic.highest, diags);
     ring_references(m, deck, axic.highest, diags);
     for loads in m.point_loads.values() {
         for l in loads.iter().filter(|l| m.axisym.points.contains_key(&l.g)) {
@@ -173,6 +176,7 @@ fn no_axic(m: &Model, deck: &Deck, diags: &mut Diagnostics) {
         .chain(m.axisym.points.values().map(|p| p.card))
         .chain(m.elements.values().filter_map(|e| match e {
             Element::Cone(c) => Some(c.card),
+            Element::RingAx(c) => Some(c.card),
             _ => None,
         }))
         .min();
@@ -237,6 +241,59 @@ fn ring_references(m: &mut Model, deck: &Deck, highest: u32, diags: &mut Diagnos
         for s in spcs.iter_mut() {
             let card = s.card;
             s.entries.retain(|e| keep(e.g, card));
+        }
+    }
+}
+
+/// PRESAX -> the harmonic point loads of its two rings (`cards::ringax` gives the rule).
+fn presax_loads(m: &mut Model, deck: &Deck, highest: u32, diags: &mut Diagnostics) {
+    use crate::cards::load::{LoadDirection, PointLoad, PointLoadKind};
+    for p in std::mem::take(&mut m.axisym.presax) {
+        let raw = &deck.bulk[p.card];
+        let mut at = [[0.0; 2]; 2];
+        let mut found = true;
+        for (i, id) in p.rings.iter().enumerate() {
+            match m.axisym.rings.get(id) {
+                Some(ring) => at[i] = [ring.r, ring.z],
+                None => {
+                    found = false;
+                    diags.push(
+                        Diagnostic::error(
+                            "model::missing-ref",
+                            format!("PRESAX refers to RINGAX {id}, which does not exist"),
+                        )
+                        .label(raw.field_span(4 + i), format!("no RINGAX {id}")),
+                    );
+                }
+            }
+        }
+        if !found {
+            continue;
+        }
+        for n in 0..=highest {
+            let Some(forces) = p.harmonic_forces(n, at[0], at[1]) else {
+                diags.push(
+                    Diagnostic::error(
+                        "model::presax-rings",
+                        "PRESAX: rings RID1 and RID2 are at the same place",
+                    )
+                    .label(raw.field_span(5), "the pressure needs a surface between the rings"),
+                );
+                break;
+            };
+            for (ring, [fr, fz]) in p.rings.iter().zip(forces) {
+                m.point_loads.entry(p.sid).or_default().push(PointLoad {
+                    kind: PointLoadKind::Force,
+                    sid: p.sid,
+                    g: harmonic_point(*ring, n),
+                    scale: 1.0,
+                    direction: LoadDirection::Vector {
+                        cid: 0,
+                        n: [fr, 0.0, fz],
+                    },
+                    card: p.card,
+                });
+            }
         }
     }
 }

@@ -204,6 +204,9 @@ impl Collector<'_> {
             Card::Ring(e) => self.element(m, e.eid, Element::Ring(e), span),
             Card::Cone(e) => self.element(m, e.eid, Element::Cone(e), span),
             Card::PConeax(p) => self.property(m, p.pid, Property::Cone(p), span),
+            Card::RingAx(e) => self.element(m, e.eid, Element::RingAx(e), span),
+            Card::PRingax(p) => self.property(m, p.pid, Property::RingAx(p), span),
+            Card::Presax(p) => m.axisym.presax.push(p),
             Card::Axic(a) => match &m.axisym.axic {
                 Some(first) => {
                     let first = first.card;
@@ -561,6 +564,7 @@ pub fn property_card(p: &Property) -> CardId {
         Property::Bush(x) => x.card,
         Property::Scalar(x) => x.card,
         Property::Cone(x) => x.card,
+        Property::RingAx(x) => x.card,
     }
 }
 

@@ -47,6 +47,8 @@ pub enum Element {
     Ring(crate::cards::ring::CRing),
     /// CCONEAX (one element for all the harmonics).
     Cone(crate::cards::axisym::CConeax),
+    /// CTRAPAX, CTRIAAX (one element for all the harmonics).
+    RingAx(crate::cards::ringax::CRingax),
     Solid(csolid::CSolid),
     Bush(cbush::CBush),
     Conm2(conm2::Conm2),
@@ -87,6 +89,7 @@ impl Element {
             Element::Genel(e) => e.card,
             Element::Ring(e) => e.card,
             Element::Cone(e) => e.card,
+            Element::RingAx(e) => e.card,
             Element::Solid(e) => e.card,
             Element::Bush(e) => e.card,
             Element::Conm2(e) => e.card,
@@ -114,6 +117,8 @@ pub enum Property {
     Scalar(scalar::ScalarProperty),
     /// PCONEAX.
     Cone(crate::cards::axisym::PConeax),
+    /// PTRAPAX, PTRIAAX.
+    RingAx(crate::cards::ringax::PRingax),
 }
 
 /// A material (one MID number space).

@@ -273,6 +273,14 @@ fn element(c: &mut Checker, e: &Element) {
             }
             c.property(x.card, 3, x.pid, &["PCONEAX"]);
         }
+        Element::RingAx(x) => {
+            for (i, ring) in x.rings.iter().enumerate() {
+                if !c.m.axisym.rings.contains_key(ring) {
+                    c.missing(x.card, 4 + i, "RINGAX", *ring);
+                }
+            }
+            c.property(x.card, 3, x.pid, &[x.property_name()]);
+        }
         Element::Ring(x) => {
             for (i, g) in x.g.iter().enumerate() {
                 c.grid(x.card, 3 + i, *g);
@@ -371,6 +379,7 @@ fn property(c: &mut Checker, p: &Property) {
                 c.material(p.card, s.mid_pos, s.mid, &["MAT1"]);
             }
         }
+        Property::RingAx(p) => c.material(p.card, 4, p.mid, &["MAT1"]),
         Property::Bar(p) => c.material(p.card, 3, p.mid, &["MAT1"]),
         Property::Rod(p) => c.material(p.section.card, 3, p.section.mid, &["MAT1"]),
         Property::Shell(p) => {
@@ -704,6 +713,7 @@ fn case_control(c: &mut Checker) {
             Element::Membrane(_) => "NASTRAN-95's membranes (CTRMEM, CQDMEM, CQDMEM1, CQDMEM2)",
             Element::Ring(_) => "NASTRAN-95's axisymmetric rings (CTRAPRG, CTRIARG)",
             Element::Cone(_) => "NASTRAN-95's conical shells (CCONEAX)",
+            Element::RingAx(_) => "NASTRAN-95's harmonic rings (CTRAPAX, CTRIAAX)",
             _ => continue,
         };
         if !families.contains(&name) {
@@ -720,6 +730,7 @@ fn case_control(c: &mut Checker) {
             Element::Shear(_) => "the shear panels (CSHEAR)",
             Element::Membrane(_) => "NASTRAN-95's membranes",
             Element::Ring(_) => "NASTRAN-95's axisymmetric rings",
+            Element::RingAx(_) => "NASTRAN-95's harmonic rings",
             Element::Bush(_) => "the bushes (CBUSH)",
             Element::Genel(_) => "GENEL",
             Element::Scalar(_) if !e.is_mass() => "the scalar springs (CELAS)",
