@@ -15,6 +15,7 @@ pub mod case;
 pub mod case_commands;
 pub mod cbar;
 pub mod cbush;
+pub mod celbow;
 pub mod conm2;
 pub mod coord;
 pub mod cquad8;
@@ -102,6 +103,8 @@ pub enum Card {
     Cone(axisym::CConeax),
     PConeax(axisym::PConeax),
     RingAx(ringax::CRingax),
+    Elbow(celbow::CElbow),
+    PElbow(celbow::PElbow),
     PRingax(ringax::PRingax),
     Presax(ringax::Presax),
     Deform(deform::Deform),
@@ -204,7 +207,7 @@ pub const SUPPORTED: &[&str] = &[
     "CELAS4", "CMASS3", "CMASS4", "CHEXA1", "CHEXA2", "CIHEX1", "CIHEX2", "CIHEX3", "PIHEX",
     "PLOAD3", "MAT6", "GENEL", "CTRAPRG", "CTRIARG", "DEFORM", "AXIC", "RINGAX", "POINTAX",
     "CCONEAX", "PCONEAX", "FORCEAX", "MOMAX", "SPCAX", "CQUAD8", "CTRIA6", "CTRIM6", "PTRIM6",
-    "CTRAPAX", "CTRIAAX", "PTRAPAX", "PTRIAAX", "PRESAX",
+    "CTRAPAX", "CTRIAAX", "PTRAPAX", "PTRIAAX", "PRESAX", "CELBOW", "PELBOW",
 ];
 
 /// The result of reading one raw card.
@@ -344,6 +347,8 @@ pub fn parse_card(
         "PTRAPAX" => vec![Card::PRingax(ringax::PRingax::parse(r, id, "PTRAPAX"))],
         "PTRIAAX" => vec![Card::PRingax(ringax::PRingax::parse(r, id, "PTRIAAX"))],
         "PRESAX" => vec![Card::Presax(ringax::Presax::parse(r, id))],
+        "CELBOW" => vec![Card::Elbow(celbow::CElbow::parse(r, id))],
+        "PELBOW" => vec![Card::PElbow(celbow::PElbow::parse(r, id))],
         "FORCEAX" | "MOMAX" => {
             let kind = if raw.name == "FORCEAX" {
                 load::PointLoadKind::Force

@@ -29,6 +29,7 @@ pub mod beam_loads;
 pub mod bush;
 pub mod cone;
 pub mod cross_section;
+pub mod elbow;
 pub mod error;
 pub mod genel;
 pub mod laminate;

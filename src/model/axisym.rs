@@ -277,7 +277,10 @@ fn presax_loads(m: &mut Model, deck: &Deck, highest: u32, diags: &mut Diagnostic
                         "model::presax-rings",
                         "PRESAX: rings RID1 and RID2 are at the same place",
                     )
-                    .label(raw.field_span(5), "the pressure needs a surface between the rings"),
+                    .label(
+                        raw.field_span(5),
+                        "the pressure needs a surface between the rings",
+                    ),
                 );
                 break;
             };

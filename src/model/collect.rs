@@ -207,6 +207,8 @@ impl Collector<'_> {
             Card::RingAx(e) => self.element(m, e.eid, Element::RingAx(e), span),
             Card::PRingax(p) => self.property(m, p.pid, Property::RingAx(p), span),
             Card::Presax(p) => m.axisym.presax.push(p),
+            Card::Elbow(e) => self.element(m, e.eid, Element::Elbow(e), span),
+            Card::PElbow(p) => self.property(m, p.pid, Property::Elbow(p), span),
             Card::Axic(a) => match &m.axisym.axic {
                 Some(first) => {
                     let first = first.card;
@@ -565,6 +567,7 @@ pub fn property_card(p: &Property) -> CardId {
         Property::Scalar(x) => x.card,
         Property::Cone(x) => x.card,
         Property::RingAx(x) => x.card,
+        Property::Elbow(x) => x.card,
     }
 }
 

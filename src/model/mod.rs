@@ -49,6 +49,8 @@ pub enum Element {
     Cone(crate::cards::axisym::CConeax),
     /// CTRAPAX, CTRIAAX (one element for all the harmonics).
     RingAx(crate::cards::ringax::CRingax),
+    /// CELBOW.
+    Elbow(crate::cards::celbow::CElbow),
     Solid(csolid::CSolid),
     Bush(cbush::CBush),
     Conm2(conm2::Conm2),
@@ -90,6 +92,7 @@ impl Element {
             Element::Ring(e) => e.card,
             Element::Cone(e) => e.card,
             Element::RingAx(e) => e.card,
+            Element::Elbow(e) => e.card,
             Element::Solid(e) => e.card,
             Element::Bush(e) => e.card,
             Element::Conm2(e) => e.card,
@@ -119,6 +122,8 @@ pub enum Property {
     Cone(crate::cards::axisym::PConeax),
     /// PTRAPAX, PTRIAAX.
     RingAx(crate::cards::ringax::PRingax),
+    /// PELBOW.
+    Elbow(crate::cards::celbow::PElbow),
 }
 
 /// A material (one MID number space).

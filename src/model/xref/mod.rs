@@ -273,6 +273,11 @@ fn element(c: &mut Checker, e: &Element) {
             }
             c.property(x.card, 3, x.pid, &["PCONEAX"]);
         }
+        Element::Elbow(x) => {
+            c.grid(x.card, 4, x.ga);
+            c.grid(x.card, 5, x.gb);
+            c.property(x.card, 3, x.pid, &["PELBOW"]);
+        }
         Element::RingAx(x) => {
             for (i, ring) in x.rings.iter().enumerate() {
                 if !c.m.axisym.rings.contains_key(ring) {
@@ -380,6 +385,7 @@ fn property(c: &mut Checker, p: &Property) {
             }
         }
         Property::RingAx(p) => c.material(p.card, 4, p.mid, &["MAT1"]),
+        Property::Elbow(p) => c.material(p.card, 3, p.mid, &["MAT1"]),
         Property::Bar(p) => c.material(p.card, 3, p.mid, &["MAT1"]),
         Property::Rod(p) => c.material(p.section.card, 3, p.section.mid, &["MAT1"]),
         Property::Shell(p) => {
@@ -714,6 +720,7 @@ fn case_control(c: &mut Checker) {
             Element::Ring(_) => "NASTRAN-95's axisymmetric rings (CTRAPRG, CTRIARG)",
             Element::Cone(_) => "NASTRAN-95's conical shells (CCONEAX)",
             Element::RingAx(_) => "NASTRAN-95's harmonic rings (CTRAPAX, CTRIAAX)",
+            Element::Elbow(_) => "NASTRAN-95's elbows (CELBOW)",
             _ => continue,
         };
         if !families.contains(&name) {
@@ -731,6 +738,7 @@ fn case_control(c: &mut Checker) {
             Element::Membrane(_) => "NASTRAN-95's membranes",
             Element::Ring(_) => "NASTRAN-95's axisymmetric rings",
             Element::RingAx(_) => "NASTRAN-95's harmonic rings",
+            Element::Elbow(_) => "NASTRAN-95's elbows (CELBOW)",
             Element::Bush(_) => "the bushes (CBUSH)",
             Element::Genel(_) => "GENEL",
             Element::Scalar(_) if !e.is_mass() => "the scalar springs (CELAS)",
@@ -743,6 +751,7 @@ fn case_control(c: &mut Checker) {
     families.sort_unstable();
     not_recovered(c, families, &["FORCE"]);
     selections(c);
+    elbow_thermal_loads(c);
 }
 
 /// One warning when a subcase asks for `keys` (element output) of element families that
@@ -770,6 +779,35 @@ fn not_recovered(c: &mut Checker, families: Vec<&str>, keys: &[&'static str]) {
             d = d.label(span, "requested in this subcase");
         }
         c.diags.push(d);
+    }
+}
+
+/// NASTRAN-95 forms no thermal load for CELBOW (its message 4015): neither does smartase,
+/// and it says so once per deck where a temperature load meets an elbow.
+fn elbow_thermal_loads(c: &mut Checker) {
+    let m = c.m;
+    let Some(elbow) = m.elements.values().find_map(|e| match e {
+        Element::Elbow(x) => Some(x.card),
+        _ => None,
+    }) else {
+        return;
+    };
+    let request = m.case.subcases.iter().find_map(|sc| {
+        sc.selects
+            .iter()
+            .find(|(key, _)| matches!(**key, "TEMPERATURE(LOAD)" | "TEMPERATURE(BOTH)"))
+            .map(|(_, &(_, span))| span)
+    });
+    if let Some(span) = request {
+        c.diags.push(
+            Diagnostic::warning(
+                "model::no-thermal-load",
+                "CELBOW takes no thermal load (as in NASTRAN-95, message 4015): the elbows' \
+                 thermal expansion is left out",
+            )
+            .label(span, "a thermal load")
+            .label(c.deck.bulk[elbow].field_span(1), "an elbow"),
+        );
     }
 }
 
