@@ -176,3 +176,91 @@ pub fn harmonic_ring_mass(
     let g = to_coefficients(&p)?;
     Ok(g.transpose() * m_a * g)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fem::ring::RingMaterial;
+    use nalgebra::DVector;
+
+    fn ring(r: &[f64], z: &[f64]) -> Ring {
+        Ring {
+            r: r.to_vec(),
+            z: z.to_vec(),
+            theta_deg: 30.0,
+            mat: RingMaterial {
+                e: 2.0e5,
+                nu: 0.3,
+                g: 2.0e5 / 2.6,
+                rho: 7.8e-9,
+                alpha: 0.0,
+            },
+        }
+    }
+
+    /// Harmonic 1 holds the rigid motions across the axis: a translation along x
+    /// (U = c, V = -c, W = 0) and a rotation about y (U = t z, V = -t z, W = -t r); they
+    /// strain nothing, so K takes no force from them.
+    fn rigid_motions_are_free(el: &Ring) {
+        let k = harmonic_ring_stiffness(el, 1).unwrap();
+        let zmin = el.z.iter().copied().fold(f64::INFINITY, f64::min);
+        let n = el.r.len();
+        for motion in 0..2 {
+            let mut u = DVector::zeros(3 * n);
+            for i in 0..n {
+                let (r, z) = (el.r[i], el.z[i] - zmin + 0.7);
+                let (ur, uphi, uz) = if motion == 0 {
+                    (1.0, -1.0, 0.0)
+                } else {
+                    (z, -z, -r)
+                };
+                u[3 * i] = ur;
+                u[3 * i + 1] = uphi;
+                u[3 * i + 2] = uz;
+            }
+            let f = &k * &u;
+            assert!(f.amax() < 1e-9 * k.amax(), "motion {motion}: {f}");
+        }
+        // Harmonic 0: the axial translation is free, the radial one is not.
+        let k0 = harmonic_ring_stiffness(el, 0).unwrap();
+        let mut w = DVector::zeros(3 * n);
+        let mut u = DVector::zeros(3 * n);
+        for i in 0..n {
+            w[3 * i + 2] = 1.0;
+            u[3 * i] = 1.0;
+        }
+        assert!((&k0 * &w).amax() < 1e-9 * k0.amax());
+        assert!((&k0 * &u).amax() > 1e-3 * k0.amax());
+    }
+
+    #[test]
+    fn trapezoid_rigid_motions() {
+        rigid_motions_are_free(&ring(&[2.0, 3.0, 2.8, 2.1], &[1.0, 1.0, 2.0, 2.0]));
+    }
+
+    #[test]
+    fn triangle_rigid_motions() {
+        // A wide triangle (exact integrals) and a thin one (N95's centroid rule).
+        rigid_motions_are_free(&ring(&[2.0, 3.0, 2.4], &[1.0, 1.2, 2.0]));
+        rigid_motions_are_free(&ring(&[20.0, 20.5, 20.2], &[1.0, 1.2, 2.0]));
+    }
+
+    /// The consistent mass of harmonic n carries the ring's mass rho pi Int r dA per
+    /// component (2 pi for n = 0): the sum over a component's rows and columns.
+    #[test]
+    fn mass_totals() {
+        let el = ring(&[2.0, 3.0, 3.0, 2.0], &[0.0, 0.0, 1.5, 1.5]);
+        let exact = 7.8e-9 * 0.5 * (9.0 - 4.0) * 1.5;
+        for (n, factor) in [(0, 2.0), (3, 1.0)] {
+            let m = harmonic_ring_mass(&el, n, MassFormulation::Coupled).unwrap();
+            let total: f64 = (0..4)
+                .flat_map(|i| (0..4).map(move |j| (3 * i + 1, 3 * j + 1)))
+                .map(|ij| m[ij])
+                .sum();
+            let want = factor * std::f64::consts::PI * exact;
+            assert!((total / want - 1.0).abs() < 1e-12, "{total} {want}");
+            let lumped = harmonic_ring_mass(&el, n, MassFormulation::Lumped).unwrap();
+            assert!((lumped.trace() / (3.0 * want) - 1.0).abs() < 1e-12);
+        }
+    }
+}
