@@ -41,3 +41,43 @@ fn nastran95_t01181a_pipe_network_with_elbows() {
         }
     }
 }
+
+/// Bad elbow input is a located error, never a number: BETA outside (0, 180), field 9
+/// other than 1, v along GA-GB.
+#[test]
+fn bad_elbows_are_located_errors() {
+    let deck = |celbow: &str, beta: &str| {
+        format!(
+            "SOL 101\nCEND\nLOAD = 1\nSPC = 1\nBEGIN BULK\nGRID,1,,0.,0.,0.\n\
+             GRID,2,,10.,10.,0.\n{celbow}\nPELBOW,5,9,1.,1.,1.,2.,,,+P1\n+P1,,,,,,,,,+P2\n\
+             +P2,,,,,,,10.,{beta}\nSPC1,1,123456,1\nFORCE,1,2,,1.,1.,0.,0.\n\
+             MAT1,9,1.e7,,.3\nENDDATA\n"
+        )
+    };
+    let errors = |text: &str| {
+        let mut d = smartase::diag::Diagnostics::default();
+        let deck = smartase::deck::read_deck_str("bad.bdf", text, common::root(), &mut d);
+        let m = smartase::model::Model::build(&deck, smartase::model::Unsupported::Error, &mut d);
+        let mut out: Vec<String> = d
+            .list
+            .iter()
+            .filter(|x| x.severity == smartase::diag::Severity::Error)
+            .map(|x| x.message.clone())
+            .collect();
+        if out.is_empty() {
+            if let Err(e) = smartase::solve::run(&m, &deck) {
+                out.extend(e.iter().map(|x| x.message.clone()));
+            }
+        }
+        out
+    };
+    let e = errors(&deck("CELBOW,1,5,1,2,0.,1.,0.,1", "200."));
+    assert!(e.iter().any(|m| m.contains("BETA = 200")), "{e:?}");
+    let e = errors(&deck("CELBOW,1,5,1,2,0.,1.,0.,2", "90."));
+    assert!(e.iter().any(|m| m.contains("field 9 = 2")), "{e:?}");
+    let e = errors(&deck("CELBOW,1,5,1,2,1.,1.,0.,1", "90."));
+    assert!(
+        e.iter().any(|m| m.contains("v is parallel to GA-GB")),
+        "{e:?}"
+    );
+}

@@ -124,3 +124,37 @@ fn nastran95_t03091a_free_cylinder_modes() {
     }
     assert_eq!(hz.len(), 6, "{hz:?}");
 }
+
+/// Bad harmonic-ring input is a located error: a CTRIAAX naming a PTRAPAX, a PRESAX on a
+/// ring that does not exist, a trapezoid whose radii differ more than tenfold.
+#[test]
+fn bad_harmonic_rings_are_errors() {
+    let errors = |bulk: &str| {
+        let text = format!(
+            "SOL 101\nCEND\nLOAD = 1\nBEGIN BULK\nAXIC,1\nRINGAX,1,,1.,0.,,,3456\n\
+             RINGAX,2,,20.,0.,,,3456\nRINGAX,3,,20.,1.,,,3456\nRINGAX,4,,1.,1.,,,3456\n\
+             PTRAPAX,7,,9\nMAT1,9,1.e7,,.3\n{bulk}ENDDATA\n"
+        );
+        let mut d = smartase::diag::Diagnostics::default();
+        let deck = smartase::deck::read_deck_str("bad.bdf", &text, common::root(), &mut d);
+        let m = smartase::model::Model::build(&deck, smartase::model::Unsupported::Error, &mut d);
+        let mut out: Vec<String> = d
+            .list
+            .iter()
+            .filter(|x| x.severity == smartase::diag::Severity::Error)
+            .map(|x| x.message.clone())
+            .collect();
+        if out.is_empty() {
+            if let Err(e) = smartase::solve::run(&m, &deck) {
+                out.extend(e.iter().map(|x| x.message.clone()));
+            }
+        }
+        out
+    };
+    let e = errors("CTRIAAX,2,7,1,2,3\nPRESAX,1,10.,1,4,0.,10.\n");
+    assert!(e.iter().any(|m| m.contains("is a PTRAPAX")), "{e:?}");
+    let e = errors("CTRAPAX,1,7,1,2,3,4\nPRESAX,1,10.,1,99,0.,10.\n");
+    assert!(e.iter().any(|m| m.contains("RINGAX 99")), "{e:?}");
+    let e = errors("CTRAPAX,1,7,1,2,3,4\nPRESAX,1,10.,1,4,0.,10.\n");
+    assert!(e.iter().any(|m| m.contains("20.0000 > 10")), "{e:?}");
+}

@@ -203,9 +203,10 @@ mod tests {
         assert!((f[(2, 2)] / expected - 1.0).abs() < 1e-12, "{}", f[(2, 2)]);
     }
 
-    /// The same arc in its plane, end load along the tangent at A (x): bending only,
-    /// delta_x = P R^3 / (E I) Int_0^{pi/2} (1 - cos)^2 = P R^3 (3 pi / 4 - 2) / (E I), and
-    /// an end moment M_z turns end B by M R (pi / 2) / (E I).
+    /// The same arc in its plane (bending only; M(theta) from the end load at B): a load
+    /// along the tangent at A (x) bends it by M = P R cos(theta), delta_x = P R^3 (pi / 4)
+    /// / (E I); along the radius (y) by M = P R (1 - sin(theta)), delta_y = P R^3 (3 pi / 4
+    /// - 2) / (E I); an end moment M_z turns end B by M R (pi / 2) / (E I).
     #[test]
     fn quarter_circle_in_plane() {
         let (e, r, i) = (1.0e7, 10.0, 3.0);
@@ -214,8 +215,10 @@ mod tests {
         el.k2 = 1e12;
         let f = elbow_flexibility(&el);
         let pi = std::f64::consts::PI;
-        let dx = r.powi(3) * (0.75 * pi - 2.0) / (e * i);
+        let dx = r.powi(3) * (0.25 * pi) / (e * i);
         assert!((f[(0, 0)] / dx - 1.0).abs() < 1e-9, "{} {dx}", f[(0, 0)]);
+        let dy = r.powi(3) * (0.75 * pi - 2.0) / (e * i);
+        assert!((f[(1, 1)] / dy - 1.0).abs() < 1e-9, "{} {dy}", f[(1, 1)]);
         assert!((f[(5, 5)] / (r * pi / 2.0 / (e * i)) - 1.0).abs() < 1e-12);
     }
 
