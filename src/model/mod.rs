@@ -48,6 +48,10 @@ pub enum Element {
     Ring(crate::cards::ring::CRing),
     /// CCONEAX (one element for all the harmonics).
     Cone(crate::cards::axisym::CConeax),
+    /// CTRAPAX, CTRIAAX (one element for all the harmonics).
+    RingAx(crate::cards::ringax::CRingax),
+    /// CELBOW.
+    Elbow(crate::cards::celbow::CElbow),
     Solid(csolid::CSolid),
     Bush(cbush::CBush),
     Conm2(conm2::Conm2),
@@ -88,6 +92,8 @@ impl Element {
             Element::Genel(e) => e.card,
             Element::Ring(e) => e.card,
             Element::Cone(e) => e.card,
+            Element::RingAx(e) => e.card,
+            Element::Elbow(e) => e.card,
             Element::Solid(e) => e.card,
             Element::Bush(e) => e.card,
             Element::Conm2(e) => e.card,
@@ -115,6 +121,10 @@ pub enum Property {
     Scalar(scalar::ScalarProperty),
     /// PCONEAX.
     Cone(crate::cards::axisym::PConeax),
+    /// PTRAPAX, PTRIAAX.
+    RingAx(crate::cards::ringax::PRingax),
+    /// PELBOW.
+    Elbow(crate::cards::celbow::PElbow),
 }
 
 /// A material (one MID number space).
