@@ -41,7 +41,7 @@ pub fn solid_element(m: &Model, s: &CSolid) -> Result<SolidElement, DofError> {
 /// The element's material (MID) and the system its matrix is given in (`None`: the element
 /// system): PSOLID MID and CORDM, PIHEX MID and CID, a CHEXA1/CHEXA2's own MAT1.
 pub fn material_ref(m: &Model, s: &CSolid) -> Result<(u32, Option<u32>), DofError> {
-    match (s.form, m.properties.get(&s.pid)) {
+    match (s.form, m.solid_properties.get(&s.pid)) {
         (SolidForm::Psolid, Some(Property::Solid(p))) => Ok((p.mid, p.cordm)),
         (SolidForm::Ihex, Some(Property::Ihex(p))) => Ok((p.mid, Some(p.cid))),
         (SolidForm::Tetrahedra { .. }, _) => Ok((s.pid, Some(0))),
@@ -53,7 +53,7 @@ pub fn material_ref(m: &Model, s: &CSolid) -> Result<(u32, Option<u32>), DofErro
 /// The formulation options of the element: a CIHEX is the plain isoparametric brick on its
 /// PIHEX's NIP^3 Gauss points (NASTRAN-95), an MSC solid the defaults.
 pub fn options(m: &Model, s: &CSolid) -> SolidOptions {
-    match (s.form, m.properties.get(&s.pid)) {
+    match (s.form, m.solid_properties.get(&s.pid)) {
         (SolidForm::Ihex, Some(Property::Ihex(p))) => SolidOptions {
             hexa_incompatible_modes: false,
             hexa_gauss: p.nip,

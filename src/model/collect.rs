@@ -243,8 +243,8 @@ impl Collector<'_> {
                 let what = format!("{} property", p.kind.property_name());
                 self.insert(family, p.pid, p, span, |x| x.card, &what);
             }
-            Card::PSolid(p) => self.property(m, p.pid, Property::Solid(p), span),
-            Card::PIhex(p) => self.property(m, p.pid, Property::Ihex(p), span),
+            Card::PSolid(p) => self.solid_property(m, p.pid, Property::Solid(p), span),
+            Card::PIhex(p) => self.solid_property(m, p.pid, Property::Ihex(p), span),
             Card::PBush(p) => self.property(m, p.pid, Property::Bush(p), span),
             Card::PComp(p) => self.property(m, p.pid, Property::Composite(p), span),
             Card::ScalarProperty(p) => {
@@ -542,6 +542,12 @@ impl Collector<'_> {
 
     fn property(&mut self, m: &mut Model, pid: u32, p: Property, span: Span) {
         self.insert(&mut m.properties, pid, p, span, property_card, "property");
+    }
+
+    /// A property of the solid elements: the solid family's own PID space (MSC's).
+    fn solid_property(&mut self, m: &mut Model, pid: u32, p: Property, span: Span) {
+        let what = "solid element property";
+        self.insert(&mut m.solid_properties, pid, p, span, property_card, what);
     }
 
     fn material(&mut self, m: &mut Model, mid: u32, x: Material, span: Span) {

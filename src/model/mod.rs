@@ -147,7 +147,12 @@ pub struct Model {
     /// RBE2, RBE3, RBAR, RBE1, RROD, CRIGDi in card order: NASTRAN keeps rigid elements
     /// apart from the others (their IDs may repeat those of structural elements).
     pub rigid_elements: Vec<Element>,
+    /// The properties of the line, surface, bush and scalar elements (PBAR, PSHELL, PCOMP, ...).
     pub properties: BTreeMap<u32, Property>,
+    /// The properties of the solid elements (PSOLID, PCOMPS, PIHEX): MSC numbers property
+    /// IDs per element family, so a PSOLID may share its PID with a PSHELL (a CHEXA finds
+    /// only the former, a CQUAD4 only the latter).
+    pub solid_properties: BTreeMap<u32, Property>,
     /// PTRMEM, PQDMEM, PQDMEM1, PQDMEM2 by family and PID (each family numbers its own).
     pub membrane_properties: BTreeMap<membrane::MembraneKind, BTreeMap<u32, membrane::PMembrane>>,
     pub materials: BTreeMap<u32, Material>,

@@ -48,7 +48,7 @@ impl Summary {
             scalar_points: m.spoints.len(),
             coordinate_systems: m.coords.len(),
             elements,
-            properties: m.properties.len(),
+            properties: m.properties.len() + m.solid_properties.len(),
             materials: m.materials.len(),
             dof: 6 * m.grids.len() + m.spoints.len(),
             mpc_sets: m.mpcs.len() + m.mpcadds.len(),

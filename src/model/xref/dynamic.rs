@@ -56,6 +56,11 @@ pub(super) fn dynamic(c: &mut Checker) {
                 .damper_properties
                 .get(&d.pid)
                 .map(|p| if p.viscous { "PVISC" } else { "PDAMP" }.to_string()),
+            "PSOLID" | "PCOMPS" => m.solid_properties.get(&d.pid).map(|p| {
+                c.deck.bulk[crate::model::collect::property_card(p)]
+                    .name
+                    .clone()
+            }),
             _ => m.properties.get(&d.pid).map(|p| {
                 c.deck.bulk[crate::model::collect::property_card(p)]
                     .name

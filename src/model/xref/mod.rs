@@ -161,7 +161,30 @@ impl<'a> Checker<'a> {
         allowed: &[&str],
     ) -> Option<&'a Property> {
         let m = self.m;
-        match m.properties.get(&pid) {
+        self.property_in(&m.properties, card, pos, pid, allowed)
+    }
+
+    /// The property `pid` of a solid element (the solid family's PID space).
+    fn solid_property(
+        &mut self,
+        card: CardId,
+        pos: usize,
+        pid: u32,
+        allowed: &[&str],
+    ) -> Option<&'a Property> {
+        let m = self.m;
+        self.property_in(&m.solid_properties, card, pos, pid, allowed)
+    }
+
+    fn property_in(
+        &mut self,
+        map: &'a std::collections::BTreeMap<u32, Property>,
+        card: CardId,
+        pos: usize,
+        pid: u32,
+        allowed: &[&str],
+    ) -> Option<&'a Property> {
+        match map.get(&pid) {
             None => {
                 self.missing(
                     card,
@@ -197,7 +220,7 @@ pub fn check(m: &Model, deck: &Deck, diags: &mut Diagnostics) {
     for p in m.membrane_properties.values().flat_map(|f| f.values()) {
         c.material(p.card, p.mid_pos, p.mid, &["MAT1", "MAT2"]);
     }
-    for p in m.properties.values() {
+    for p in m.properties.values().chain(m.solid_properties.values()) {
         property(&mut c, p);
     }
     constraints_and_loads(&mut c);
@@ -325,10 +348,10 @@ fn element(c: &mut Checker, e: &Element) {
             }
             match x.form {
                 SolidForm::Psolid => {
-                    c.property(x.card, 3, x.pid, &["PSOLID"]);
+                    c.solid_property(x.card, 3, x.pid, &["PSOLID"]);
                 }
                 SolidForm::Ihex => {
-                    c.property(x.card, 3, x.pid, &["PIHEX"]);
+                    c.solid_property(x.card, 3, x.pid, &["PIHEX"]);
                 }
                 SolidForm::Tetrahedra { .. } => c.material(x.card, 3, x.pid, &["MAT1"]),
             }
