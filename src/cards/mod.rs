@@ -63,6 +63,7 @@ pub mod rbe;
 pub mod reader;
 pub mod rfa;
 pub mod rigid;
+pub mod rsscon;
 pub mod ring;
 pub mod scalar;
 pub mod spc;
@@ -122,6 +123,7 @@ pub enum Card {
     Rbe2(rbe::Rbe2),
     Rbe3(rbe::Rbe3),
     Rigid(rigid::Rigid),
+    Rsscon(rsscon::Rsscon),
     Spc(spc::Spc),
     Suport(suport::Suport),
     AnalysisSet(aset::AnalysisSet),
@@ -200,6 +202,7 @@ pub const SUPPORTED: &[&str] = &[
     "CELAS4", "CMASS3", "CMASS4", "CHEXA1", "CHEXA2", "CIHEX1", "CIHEX2", "CIHEX3", "PIHEX",
     "PLOAD3", "MAT6", "GENEL", "CTRAPRG", "CTRIARG", "DEFORM", "AXIC", "RINGAX", "POINTAX",
     "CCONEAX", "PCONEAX", "FORCEAX", "MOMAX", "SPCAX", "CQUAD8", "CTRIA6", "CTRIM6", "PTRIM6",
+    "RSSCON",
 ];
 
 /// The result of reading one raw card.
@@ -478,6 +481,7 @@ pub fn parse_card(
         "MPC" => vec![Card::Mpc(mpc::Mpc::parse(r, id))],
         "RBE2" => vec![Card::Rbe2(rbe::Rbe2::parse(r, id))],
         "RBE3" => vec![Card::Rbe3(rbe::Rbe3::parse(r, id))],
+        "RSSCON" => vec![Card::Rsscon(rsscon::Rsscon::parse(r, id))],
         "RBAR" => vec![Card::Rigid(rigid::Rigid::parse_rbar(r, id))],
         "RBE1" => vec![Card::Rigid(rigid::Rigid::parse_rbe1(r, id))],
         "RROD" => vec![Card::Rigid(rigid::Rigid::parse_rrod(r, id))],

@@ -1,5 +1,5 @@
 //! Multipoint constraint equations of the m-set: `MPC` (selected by case control) and the
-//! rigid elements (always active: RBE2, RBE3, RBAR, RBE1, RROD, CRIGD1/2/3, CRIGDR), each
+//! rigid elements (always active: RBE2, RBE3, RBAR, RBE1, RROD, CRIGD1/2/3, CRIGDR; RSSCON in [`super::shell_solid`]), each
 //! written u_m = sum_j c_j u_j over g-set DOFs in the grids' displacement systems.
 //!
 //! A rigid group (RBE2, RBAR, RBE1, CRIGDi) has six independent components `u_n` that
@@ -105,6 +105,7 @@ pub fn equations(
             errors.push(e);
         }
     }
+    super::shell_solid::equations(m, g, &mut eqs, &mut errors);
     if errors.is_empty() {
         Ok(eqs)
     } else {

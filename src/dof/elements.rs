@@ -761,7 +761,7 @@ impl<'a> ElementBuilder<'a> {
             Element::Genel(x) => super::genel::assemble(m, g, x, k),
             Element::Ring(x) => super::rings::assemble(self, m, g, x, k, mm),
             Element::Cone(x) => super::cones::assemble(self, m, g, x, k, mm),
-            Element::Rbe2(_) | Element::Rbe3(_) | Element::Rigid(_) => Ok(()),
+            Element::Rbe2(_) | Element::Rbe3(_) | Element::Rigid(_) | Element::Rsscon(_) => Ok(()),
         }
     }
 

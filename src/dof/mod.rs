@@ -22,6 +22,7 @@ pub mod panels;
 pub mod quadratic_shells;
 pub mod reduction;
 pub mod rings;
+pub mod shell_solid;
 pub mod solids;
 pub mod temperatures;
 pub mod thermal;

@@ -234,6 +234,7 @@ impl Collector<'_> {
             Card::Rbe2(e) => self.rigid(m, e.eid, Element::Rbe2(e), span),
             Card::Rigid(e) => self.rigid(m, e.eid, Element::Rigid(e), span),
             Card::Rbe3(e) => self.rigid(m, e.eid, Element::Rbe3(e), span),
+            Card::Rsscon(e) => self.rigid(m, e.eid, Element::Rsscon(e), span),
             Card::PBar(p) => self.property(m, p.pid, Property::Bar(p), span),
             Card::PRod(p) => self.property(m, p.pid, Property::Rod(p), span),
             Card::PShell(p) => self.property(m, p.pid, Property::Shell(p), span),

@@ -23,7 +23,7 @@ use crate::cards::{
     aero, aesurf, ase, aset, caero1, cbar, cbush, conm2, coord, crod, cshear, cshell, csolid,
     damper, design, dmig, dynamic, dynload, eigrl, flutter, grid, lists, load, mat1, mat2, mat4,
     mat8, mat9, matt1, membrane, mkaero, mpc, n95_solids, param, pbar, pcomp, pload, pload1, prod,
-    pshell, pzt, rbe, rfa, rigid, scalar, spc, spline, spoint, suport, tablem, temp,
+    pshell, pzt, rbe, rfa, rigid, rsscon, scalar, spc, spline, spoint, suport, tablem, temp,
 };
 use crate::deck::Deck;
 use crate::diag::Diagnostics;
@@ -54,6 +54,8 @@ pub enum Element {
     Rbe2(rbe::Rbe2),
     Rbe3(rbe::Rbe3),
     Rigid(rigid::Rigid),
+    /// RSSCON (a shell-to-solid tie, kept with the rigid elements).
+    Rsscon(rsscon::Rsscon),
 }
 
 impl Element {
@@ -72,6 +74,7 @@ impl Element {
             Element::Rbe2(r) => Some(r.eid),
             Element::Rbe3(r) => Some(r.eid),
             Element::Rigid(r) => Some(r.eid),
+            Element::Rsscon(r) => Some(r.eid),
             _ => None,
         }
     }
@@ -94,6 +97,7 @@ impl Element {
             Element::Rbe2(e) => e.card,
             Element::Rbe3(e) => e.card,
             Element::Rigid(e) => e.card,
+            Element::Rsscon(e) => e.card,
         }
     }
 }

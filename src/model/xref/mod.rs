@@ -376,10 +376,50 @@ fn element(c: &mut Checker, e: &Element) {
                 c.grid_at(x.card, span, g);
             }
         }
+        Element::Rsscon(x) => rsscon(c, x),
         Element::Rbe3(x) => {
             c.grid(x.card, 4, x.refgrid);
             for grp in &x.groups {
                 for &(g, span) in &grp.grids {
+                    c.grid_at(x.card, span, g);
+                }
+            }
+        }
+    }
+}
+
+/// RSSCON: a shell element and a solid element (ELEM), or grids (GRID).
+fn rsscon(c: &mut Checker, x: &crate::cards::rsscon::Rsscon) {
+    use crate::cards::rsscon::RssconKind;
+    match &x.kind {
+        RssconKind::Elements { shell, solid } => {
+            for (&(eid, span), want) in [(shell, "shell"), (solid, "solid")] {
+                let found = c.m.elements.get(&eid);
+                let ok = match (want, found) {
+                    (_, None) => {
+                        c.missing_at(x.card, span, &format!("{want} element"), eid);
+                        continue;
+                    }
+                    ("shell", Some(e)) => {
+                        matches!(e, Element::Shell(_) | Element::QuadraticShell(_))
+                    }
+                    (_, Some(e)) => matches!(e, Element::Solid(_)),
+                };
+                if !ok {
+                    let name = found.map(|e| c.name(e.card()).to_string());
+                    let pos = if want == "shell" { 4 } else { 5 };
+                    let what = if want == "shell" {
+                        "shell element (CQUAD4, CTRIA3, CQUAD8, CTRIA6)"
+                    } else {
+                        "solid element (CHEXA, CPENTA, CTETRA)"
+                    };
+                    c.wrong_kind(x.card, pos, what, eid, &name.unwrap_or_default());
+                }
+            }
+        }
+        RssconKind::Grids(links) => {
+            for l in links {
+                for (g, span) in [l.shell, l.a, l.b] {
                     c.grid_at(x.card, span, g);
                 }
             }
