@@ -36,7 +36,10 @@ pub struct ShellSolidLink {
 #[derive(Clone, Debug, PartialEq)]
 pub enum RssconKind {
     /// TYPE = ELEM: the shell element and the solid element it meets.
-    Elements { shell: (u32, Span), solid: (u32, Span) },
+    Elements {
+        shell: (u32, Span),
+        solid: (u32, Span),
+    },
     /// TYPE = GRID: one or two grid triples.
     Grids(Vec<ShellSolidLink>),
 }

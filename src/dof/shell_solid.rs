@@ -199,13 +199,9 @@ fn skew(d: &Vector3<f64>) -> Matrix3<f64> {
 }
 
 /// The equations of one shell grid tied to a line.
-fn tie_equations(
-    m: &Model,
-    g: &GSet,
-    t: &Tie,
-    eqs: &mut Vec<Equation>,
-) -> Result<(), DofError> {
-    let (Some((s0, ts)), Some((a0, ta)), Some((b0, tb))) = (g.grid(t.shell), g.grid(t.a), g.grid(t.b))
+fn tie_equations(m: &Model, g: &GSet, t: &Tie, eqs: &mut Vec<Equation>) -> Result<(), DofError> {
+    let (Some((s0, ts)), Some((a0, ta)), Some((b0, tb))) =
+        (g.grid(t.shell), g.grid(t.a), g.grid(t.b))
     else {
         return Ok(());
     };
