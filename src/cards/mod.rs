@@ -54,6 +54,7 @@ pub mod param;
 pub mod pbar;
 pub mod pbarl;
 pub mod pcomp;
+pub mod pcomps;
 pub mod pload;
 pub mod pload1;
 pub mod prod;
@@ -107,6 +108,7 @@ pub enum Card {
     PBush(cbush::PBush),
     Solid(csolid::CSolid),
     PSolid(csolid::PSolid),
+    PComps(pcomps::PComps),
     PIhex(n95_solids::PIhex),
     Mat9(mat9::Mat9),
     Conm2(conm2::Conm2),
@@ -202,7 +204,7 @@ pub const SUPPORTED: &[&str] = &[
     "CELAS4", "CMASS3", "CMASS4", "CHEXA1", "CHEXA2", "CIHEX1", "CIHEX2", "CIHEX3", "PIHEX",
     "PLOAD3", "MAT6", "GENEL", "CTRAPRG", "CTRIARG", "DEFORM", "AXIC", "RINGAX", "POINTAX",
     "CCONEAX", "PCONEAX", "FORCEAX", "MOMAX", "SPCAX", "CQUAD8", "CTRIA6", "CTRIM6", "PTRIM6",
-    "RSSCON",
+    "RSSCON", "PCOMPS",
 ];
 
 /// The result of reading one raw card.
@@ -399,6 +401,7 @@ pub fn parse_card(
         "CBUSH" => vec![Card::Bush(cbush::CBush::parse(r, id))],
         "PBUSH" => vec![Card::PBush(cbush::PBush::parse(r, id))],
         "PSOLID" => vec![Card::PSolid(csolid::PSolid::parse(r, id))],
+        "PCOMPS" => vec![Card::PComps(pcomps::PComps::parse(r, id))],
         "MAT9" | "MAT6" => vec![Card::Mat9(mat9::Mat9::parse(r, id))],
         "CHEXA1" | "CHEXA2" => vec![Card::Solid(n95_solids::parse_tetra_hexa(
             r,

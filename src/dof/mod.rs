@@ -17,6 +17,7 @@ pub mod constraints;
 pub mod elements;
 pub mod genel;
 pub mod gset;
+pub mod layered_solids;
 pub mod loads;
 pub mod panels;
 pub mod quadratic_shells;

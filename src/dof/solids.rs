@@ -25,7 +25,7 @@ fn family(kind: SolidCard) -> SolidFamily {
     }
 }
 
-fn error(s: &CSolid, e: impl std::fmt::Display) -> DofError {
+pub(crate) fn error(s: &CSolid, e: impl std::fmt::Display) -> DofError {
     DofError::new(s.card, None, format!("element {}: {e}", s.eid))
 }
 
@@ -45,6 +45,10 @@ pub fn material_ref(m: &Model, s: &CSolid) -> Result<(u32, Option<u32>), DofErro
         (SolidForm::Psolid, Some(Property::Solid(p))) => Ok((p.mid, p.cordm)),
         (SolidForm::Ihex, Some(Property::Ihex(p))) => Ok((p.mid, Some(p.cid))),
         (SolidForm::Tetrahedra { .. }, _) => Ok((s.pid, Some(0))),
+        (SolidForm::Psolid, Some(Property::CompositeSolid(_))) => Err(error(
+            s,
+            format!("property {} is a PCOMPS: its plies have their own materials", s.pid),
+        )),
         (SolidForm::Psolid, _) => Err(error(s, format!("property {} is not a PSOLID", s.pid))),
         (SolidForm::Ihex, _) => Err(error(s, format!("property {} is not a PIHEX", s.pid))),
     }
@@ -128,6 +132,16 @@ pub fn assemble(
     mm: &mut Triplets,
 ) -> Result<(), DofError> {
     let el = solid_element(m, s)?;
+    if let Some(Property::CompositeSolid(p)) = m.solid_properties.get(&s.pid) {
+        let (layers, rho) = super::layered_solids::layers(m, s, p, &el, t)?;
+        let kel = solid::layered_solid_stiffness(&el, &layers, &options(m, s));
+        let kel = kel.map_err(|e| error(s, e))?;
+        let mel = solid::solid_mass(&el, rho, mass).map_err(|e| error(s, e))?;
+        let grids = s.grids();
+        k.add_grids(g, &grids, &kel);
+        mm.add_grids(g, &grids, &mel);
+        return Ok(());
+    }
     let (c, rho) = material(m, s, &el.centroid(), t)?;
     let (kel, mel) = match s.form {
         SolidForm::Tetrahedra { overlapping } => (

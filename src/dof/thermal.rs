@@ -433,6 +433,15 @@ fn solid(
     temps: &SubcaseTemperatures,
     s: &CSolid,
 ) -> Result<Option<DVector<f64>>, DofError> {
+    if let Some(crate::model::Property::CompositeSolid(p)) = m.solid_properties.get(&s.pid) {
+        return match grid_delta_t(m, temps, &s.grids(), s.card, s.eid, p.tref)? {
+            None => Ok(None),
+            Some(_) => Err(super::solids::error(
+                s,
+                "thermal loads on a PCOMPS layered solid are not supported",
+            )),
+        };
+    }
     let Ok((mid, _)) = super::solids::material_ref(m, s) else {
         return Ok(None); // reported by the stiffness
     };

@@ -246,6 +246,9 @@ impl Collector<'_> {
             }
             Card::PSolid(p) => self.solid_property(m, p.pid, Property::Solid(p), span),
             Card::PIhex(p) => self.solid_property(m, p.pid, Property::Ihex(p), span),
+            Card::PComps(p) => {
+                self.solid_property(m, p.pid, Property::CompositeSolid(p), span)
+            }
             Card::PBush(p) => self.property(m, p.pid, Property::Bush(p), span),
             Card::PComp(p) => self.property(m, p.pid, Property::Composite(p), span),
             Card::ScalarProperty(p) => {
@@ -564,6 +567,7 @@ pub fn property_card(p: &Property) -> CardId {
         Property::Shear(x) => x.card,
         Property::Composite(x) => x.card,
         Property::Solid(x) => x.card,
+        Property::CompositeSolid(x) => x.card,
         Property::Ihex(x) => x.card,
         Property::Bush(x) => x.card,
         Property::Scalar(x) => x.card,

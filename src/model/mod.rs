@@ -112,6 +112,8 @@ pub enum Property {
     Shear(cshear::PShear),
     Composite(pcomp::PComp),
     Solid(csolid::PSolid),
+    /// PCOMPS: the layered solid.
+    CompositeSolid(crate::cards::pcomps::PComps),
     /// NASTRAN-95's PIHEX of the CIHEX1/2/3.
     Ihex(n95_solids::PIhex),
     Bush(cbush::PBush),

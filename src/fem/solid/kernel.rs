@@ -157,11 +157,44 @@ pub(crate) fn stiffness3(
     c: &Matrix6<f64>,
     opts: &SolidOptions,
 ) -> Result<(DMatrix<f64>, Option<Bubbles>), FemError> {
-    el.check()?;
     super::material::check(c)?;
+    let rule: Vec<(Vector3<f64>, f64, &Matrix6<f64>)> = stiffness_rule(el.kind, opts)
+        .into_iter()
+        .map(|(nat, w)| (nat, w, c))
+        .collect();
+    stiffness3_at(el, &rule, opts)
+}
+
+/// [`stiffness3`] of a layered element: layer `(zeta0, zeta1, C)` fills the natural
+/// thickness coordinate (the third) from `zeta0` to `zeta1`; each layer is integrated with
+/// the element's rule mapped onto it.
+pub(crate) fn stiffness3_layered(
+    el: &SolidElement,
+    layers: &[(f64, f64, Matrix6<f64>)],
+    opts: &SolidOptions,
+) -> Result<(DMatrix<f64>, Option<Bubbles>), FemError> {
+    let base = stiffness_rule(el.kind, opts);
+    let mut rule = Vec::new();
+    for (z0, z1, c) in layers {
+        super::material::check(c)?;
+        let h = 0.5 * (z1 - z0);
+        for (nat, w) in &base {
+            let z = z0 + (nat.z + 1.0) * h;
+            rule.push((Vector3::new(nat.x, nat.y, z), w * h, c));
+        }
+    }
+    stiffness3_at(el, &rule, opts)
+}
+
+/// The stiffness integrated over `rule` (natural point, weight, material at the point).
+fn stiffness3_at(
+    el: &SolidElement,
+    rule: &[(Vector3<f64>, f64, &Matrix6<f64>)],
+    opts: &SolidOptions,
+) -> Result<(DMatrix<f64>, Option<Bubbles>), FemError> {
+    el.check()?;
     let nd = 3 * el.kind.n_nodes();
     let mut k = DMatrix::zeros(nd, nd);
-    let rule = stiffness_rule(el.kind, opts);
     let bubbles = el.kind == SolidKind::Hexa8 && opts.hexa_incompatible_modes;
     let mut bub = None;
     if bubbles {
@@ -175,8 +208,8 @@ pub(crate) fn stiffness3(
     }
     let mut kaa = SMatrix::<f64, 9, 9>::zeros();
     let mut kau = DMatrix::zeros(9, nd);
-    for (i, (nat, w)) in rule.iter().enumerate() {
-        let p = point(el, nat, &format!("integration point {}", i + 1))?;
+    for (i, &(nat, w, c)) in rule.iter().enumerate() {
+        let p = point(el, &nat, &format!("integration point {}", i + 1))?;
         let b = b_matrix(&p.dndx);
         let cb = c * &b;
         let dv = p.det * w;

@@ -288,3 +288,23 @@ pub fn solid_stiffness(
     let (k3, _) = kernel::stiffness3(el, c, opts)?;
     Ok(kernel::expand(&k3))
 }
+
+/// Stiffness of a layered element (NX's PCOMPS): layer `(zeta0, zeta1, C)` (C in basic)
+/// fills the natural thickness coordinate from `zeta0` to `zeta1` (-1 = the face G1-G2-G3
+/// (-G4), +1 the opposite face), each layer integrated with the element's own rule.
+pub fn layered_solid_stiffness(
+    el: &SolidElement,
+    layers: &[(f64, f64, Matrix6<f64>)],
+    opts: &SolidOptions,
+) -> Result<DMatrix<f64>, FemError> {
+    let (k3, _) = kernel::stiffness3_layered(el, layers, opts)?;
+    Ok(kernel::expand(&k3))
+}
+
+/// The unit vector of the element's natural thickness direction (the third natural
+/// coordinate) at its centre.
+pub fn thickness_direction(el: &SolidElement) -> Result<Vector3<f64>, FemError> {
+    let c = shape::centre(el.kind);
+    let p = kernel::point(el, &c, "the centre")?;
+    Ok(p.j.row(2).transpose().normalize())
+}

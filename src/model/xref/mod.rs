@@ -348,7 +348,12 @@ fn element(c: &mut Checker, e: &Element) {
             }
             match x.form {
                 SolidForm::Psolid => {
-                    c.solid_property(x.card, 3, x.pid, &["PSOLID"]);
+                    let allowed: &[&str] = if x.kind == crate::cards::csolid::SolidCard::Tetra {
+                        &["PSOLID"]
+                    } else {
+                        &["PSOLID", "PCOMPS"]
+                    };
+                    c.solid_property(x.card, 3, x.pid, allowed);
                 }
                 SolidForm::Ihex => {
                     c.solid_property(x.card, 3, x.pid, &["PIHEX"]);
@@ -453,6 +458,14 @@ fn property(c: &mut Checker, p: &Property) {
             c.material(p.card, 3, p.mid, &["MAT1", "MAT9"]);
             if let Some(cid) = p.cordm {
                 c.coord(p.card, 4, cid);
+            }
+        }
+        Property::CompositeSolid(p) => {
+            for ply in &p.plies {
+                c.material(p.card, ply.pos, ply.mid, &["MAT1", "MAT9"]);
+            }
+            if let Some(cid) = p.cordm {
+                c.coord(p.card, 3, cid);
             }
         }
         Property::Ihex(p) => {
