@@ -54,7 +54,12 @@ impl PComps {
             Some(-1) => None,
             Some(c) if c > 0 && c < 100_000_000 => Some(c as u32),
             Some(c) => {
-                r.error(3, "CORDM", format!("{c} is not -1, 0 or a system ID"), "bad CORDM");
+                r.error(
+                    3,
+                    "CORDM",
+                    format!("{c} is not -1, 0 or a system ID"),
+                    "bad CORDM",
+                );
                 Some(0)
             }
         };
@@ -72,7 +77,11 @@ impl PComps {
         let _nb = r.opt_real(6, "NB");
         let tref = r.real_or(7, "TREF", 0.0);
         let ge = r.opt_real(8, "GE");
-        for (pos, name, used) in [(5, "SB", true), (6, "NB", true), (8, "GE", ge.is_some_and(|g| g != 0.0))] {
+        for (pos, name, used) in [
+            (5, "SB", true),
+            (6, "NB", true),
+            (8, "GE", ge.is_some_and(|g| g != 0.0)),
+        ] {
             if used && !r.text_at(pos).is_empty() {
                 let why = format!("{name} is ignored: smartase computes no failure indices or structural damping of a PCOMPS");
                 r.warn(pos, why, "read, no effect");
@@ -116,10 +125,26 @@ impl PComps {
             let sout = r.opt_choice(row + 6, &format!("SOUT{n}"), &["YES", "NO"]);
             let _ninth = r.opt_text(row + 7, "ply field 9");
             let ignored = [
-                (row + 4, format!("FT{n}"), "no ply failure indices are computed"),
-                (row + 5, format!("IFT{n}"), "no interlaminar failure indices are computed"),
-                (row + 6, format!("SOUT{n}"), "no ply stresses of solids are output"),
-                (row + 7, format!("field 9 of ply {n}"), "the plies are scaled to the element's thickness"),
+                (
+                    row + 4,
+                    format!("FT{n}"),
+                    "no ply failure indices are computed",
+                ),
+                (
+                    row + 5,
+                    format!("IFT{n}"),
+                    "no interlaminar failure indices are computed",
+                ),
+                (
+                    row + 6,
+                    format!("SOUT{n}"),
+                    "no ply stresses of solids are output",
+                ),
+                (
+                    row + 7,
+                    format!("field 9 of ply {n}"),
+                    "the plies are scaled to the element's thickness",
+                ),
             ];
             for (pos, name, why) in ignored {
                 let no = pos == row + 6 && sout.as_deref() == Some("NO");

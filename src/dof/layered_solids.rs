@@ -81,7 +81,10 @@ pub fn layers(
             _ => {
                 return Err(error(
                     s,
-                    format!("PCOMPS {} ply material {} must be a MAT1 or MAT9", p.pid, ply.mid),
+                    format!(
+                        "PCOMPS {} ply material {} must be a MAT1 or MAT9",
+                        p.pid, ply.mid
+                    ),
                 ))
             }
         };

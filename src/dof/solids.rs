@@ -47,7 +47,10 @@ pub fn material_ref(m: &Model, s: &CSolid) -> Result<(u32, Option<u32>), DofErro
         (SolidForm::Tetrahedra { .. }, _) => Ok((s.pid, Some(0))),
         (SolidForm::Psolid, Some(Property::CompositeSolid(_))) => Err(error(
             s,
-            format!("property {} is a PCOMPS: its plies have their own materials", s.pid),
+            format!(
+                "property {} is a PCOMPS: its plies have their own materials",
+                s.pid
+            ),
         )),
         (SolidForm::Psolid, _) => Err(error(s, format!("property {} is not a PSOLID", s.pid))),
         (SolidForm::Ihex, _) => Err(error(s, format!("property {} is not a PIHEX", s.pid))),

@@ -246,9 +246,7 @@ impl Collector<'_> {
             }
             Card::PSolid(p) => self.solid_property(m, p.pid, Property::Solid(p), span),
             Card::PIhex(p) => self.solid_property(m, p.pid, Property::Ihex(p), span),
-            Card::PComps(p) => {
-                self.solid_property(m, p.pid, Property::CompositeSolid(p), span)
-            }
+            Card::PComps(p) => self.solid_property(m, p.pid, Property::CompositeSolid(p), span),
             Card::PBush(p) => self.property(m, p.pid, Property::Bush(p), span),
             Card::PComp(p) => self.property(m, p.pid, Property::Composite(p), span),
             Card::ScalarProperty(p) => {
