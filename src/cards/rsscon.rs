@@ -88,11 +88,10 @@ impl Rsscon {
         } else {
             let shell = r.id(4, "ES1");
             let solid = r.id(5, "EA1");
-            let elem = RssconKind::Elements {
+            RssconKind::Elements {
                 shell: (shell, r.span(4)),
                 solid: (solid, r.span(5)),
-            };
-            elem
+            }
         };
         r.no_more(10);
         Rsscon { eid, kind, card }

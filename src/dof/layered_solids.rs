@@ -11,6 +11,9 @@ use crate::cards::pcomps::PComps;
 use crate::fem::solid::{self, SolidElement};
 use crate::model::{Material, Model};
 
+/// A ply's layer: `(zeta0, zeta1, C in basic)`.
+pub type Layer = (f64, f64, Matrix6<f64>);
+
 /// Rows: ply x, y, z in basic. Ply z is the thickness direction `n`; ply x the CORDM axis 1
 /// projected on the ply plane and turned by `theta` about `n`.
 fn ply_axes(axis1: &Vector3<f64>, n: &Vector3<f64>, theta_deg: f64) -> Option<Matrix3<f64>> {
@@ -38,7 +41,7 @@ pub fn layers(
     p: &PComps,
     el: &SolidElement,
     t: Option<f64>,
-) -> Result<(Vec<(f64, f64, Matrix6<f64>)>, f64), DofError> {
+) -> Result<(Vec<Layer>, f64), DofError> {
     let total: f64 = p.plies.iter().map(|x| x.t).sum();
     let n = solid::thickness_direction(el).map_err(|e| error(s, e))?;
     let centre = el.centroid();
