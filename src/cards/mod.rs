@@ -55,6 +55,7 @@ pub mod param;
 pub mod pbar;
 pub mod pbarl;
 pub mod pcomp;
+pub mod pcomps;
 pub mod pload;
 pub mod pload1;
 pub mod prod;
@@ -66,6 +67,7 @@ pub mod rfa;
 pub mod rigid;
 pub mod ring;
 pub mod ringax;
+pub mod rsscon;
 pub mod scalar;
 pub mod spc;
 pub mod spline;
@@ -113,6 +115,7 @@ pub enum Card {
     PBush(cbush::PBush),
     Solid(csolid::CSolid),
     PSolid(csolid::PSolid),
+    PComps(pcomps::PComps),
     PIhex(n95_solids::PIhex),
     Mat9(mat9::Mat9),
     Conm2(conm2::Conm2),
@@ -129,6 +132,7 @@ pub enum Card {
     Rbe2(rbe::Rbe2),
     Rbe3(rbe::Rbe3),
     Rigid(rigid::Rigid),
+    Rsscon(rsscon::Rsscon),
     Spc(spc::Spc),
     Suport(suport::Suport),
     AnalysisSet(aset::AnalysisSet),
@@ -208,6 +212,7 @@ pub const SUPPORTED: &[&str] = &[
     "PLOAD3", "MAT6", "GENEL", "CTRAPRG", "CTRIARG", "DEFORM", "AXIC", "RINGAX", "POINTAX",
     "CCONEAX", "PCONEAX", "FORCEAX", "MOMAX", "SPCAX", "CQUAD8", "CTRIA6", "CTRIM6", "PTRIM6",
     "CTRAPAX", "CTRIAAX", "PTRAPAX", "PTRIAAX", "PRESAX", "CELBOW", "PELBOW",
+    "RSSCON", "PCOMPS",
 ];
 
 /// The result of reading one raw card.
@@ -411,6 +416,7 @@ pub fn parse_card(
         "CBUSH" => vec![Card::Bush(cbush::CBush::parse(r, id))],
         "PBUSH" => vec![Card::PBush(cbush::PBush::parse(r, id))],
         "PSOLID" => vec![Card::PSolid(csolid::PSolid::parse(r, id))],
+        "PCOMPS" => vec![Card::PComps(pcomps::PComps::parse(r, id))],
         "MAT9" | "MAT6" => vec![Card::Mat9(mat9::Mat9::parse(r, id))],
         "CHEXA1" | "CHEXA2" => vec![Card::Solid(n95_solids::parse_tetra_hexa(
             r,
@@ -493,6 +499,7 @@ pub fn parse_card(
         "MPC" => vec![Card::Mpc(mpc::Mpc::parse(r, id))],
         "RBE2" => vec![Card::Rbe2(rbe::Rbe2::parse(r, id))],
         "RBE3" => vec![Card::Rbe3(rbe::Rbe3::parse(r, id))],
+        "RSSCON" => vec![Card::Rsscon(rsscon::Rsscon::parse(r, id))],
         "RBAR" => vec![Card::Rigid(rigid::Rigid::parse_rbar(r, id))],
         "RBE1" => vec![Card::Rigid(rigid::Rigid::parse_rbe1(r, id))],
         "RROD" => vec![Card::Rigid(rigid::Rigid::parse_rrod(r, id))],

@@ -25,7 +25,7 @@ fn family(kind: SolidCard) -> SolidFamily {
     }
 }
 
-fn error(s: &CSolid, e: impl std::fmt::Display) -> DofError {
+pub(crate) fn error(s: &CSolid, e: impl std::fmt::Display) -> DofError {
     DofError::new(s.card, None, format!("element {}: {e}", s.eid))
 }
 
@@ -41,10 +41,17 @@ pub fn solid_element(m: &Model, s: &CSolid) -> Result<SolidElement, DofError> {
 /// The element's material (MID) and the system its matrix is given in (`None`: the element
 /// system): PSOLID MID and CORDM, PIHEX MID and CID, a CHEXA1/CHEXA2's own MAT1.
 pub fn material_ref(m: &Model, s: &CSolid) -> Result<(u32, Option<u32>), DofError> {
-    match (s.form, m.properties.get(&s.pid)) {
+    match (s.form, m.solid_properties.get(&s.pid)) {
         (SolidForm::Psolid, Some(Property::Solid(p))) => Ok((p.mid, p.cordm)),
         (SolidForm::Ihex, Some(Property::Ihex(p))) => Ok((p.mid, Some(p.cid))),
         (SolidForm::Tetrahedra { .. }, _) => Ok((s.pid, Some(0))),
+        (SolidForm::Psolid, Some(Property::CompositeSolid(_))) => Err(error(
+            s,
+            format!(
+                "property {} is a PCOMPS: its plies have their own materials",
+                s.pid
+            ),
+        )),
         (SolidForm::Psolid, _) => Err(error(s, format!("property {} is not a PSOLID", s.pid))),
         (SolidForm::Ihex, _) => Err(error(s, format!("property {} is not a PIHEX", s.pid))),
     }
@@ -53,7 +60,7 @@ pub fn material_ref(m: &Model, s: &CSolid) -> Result<(u32, Option<u32>), DofErro
 /// The formulation options of the element: a CIHEX is the plain isoparametric brick on its
 /// PIHEX's NIP^3 Gauss points (NASTRAN-95), an MSC solid the defaults.
 pub fn options(m: &Model, s: &CSolid) -> SolidOptions {
-    match (s.form, m.properties.get(&s.pid)) {
+    match (s.form, m.solid_properties.get(&s.pid)) {
         (SolidForm::Ihex, Some(Property::Ihex(p))) => SolidOptions {
             hexa_incompatible_modes: false,
             hexa_gauss: p.nip,
@@ -128,6 +135,16 @@ pub fn assemble(
     mm: &mut Triplets,
 ) -> Result<(), DofError> {
     let el = solid_element(m, s)?;
+    if let Some(Property::CompositeSolid(p)) = m.solid_properties.get(&s.pid) {
+        let (layers, rho) = super::layered_solids::layers(m, s, p, &el, t)?;
+        let kel = solid::layered_solid_stiffness(&el, &layers, &options(m, s));
+        let kel = kel.map_err(|e| error(s, e))?;
+        let mel = solid::solid_mass(&el, rho, mass).map_err(|e| error(s, e))?;
+        let grids = s.grids();
+        k.add_grids(g, &grids, &kel);
+        mm.add_grids(g, &grids, &mel);
+        return Ok(());
+    }
     let (c, rho) = material(m, s, &el.centroid(), t)?;
     let (kel, mel) = match s.form {
         SolidForm::Tetrahedra { overlapping } => (

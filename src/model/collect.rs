@@ -239,6 +239,7 @@ impl Collector<'_> {
             Card::Rbe2(e) => self.rigid(m, e.eid, Element::Rbe2(e), span),
             Card::Rigid(e) => self.rigid(m, e.eid, Element::Rigid(e), span),
             Card::Rbe3(e) => self.rigid(m, e.eid, Element::Rbe3(e), span),
+            Card::Rsscon(e) => self.rigid(m, e.eid, Element::Rsscon(e), span),
             Card::PBar(p) => self.property(m, p.pid, Property::Bar(p), span),
             Card::PRod(p) => self.property(m, p.pid, Property::Rod(p), span),
             Card::PShell(p) => self.property(m, p.pid, Property::Shell(p), span),
@@ -248,8 +249,9 @@ impl Collector<'_> {
                 let what = format!("{} property", p.kind.property_name());
                 self.insert(family, p.pid, p, span, |x| x.card, &what);
             }
-            Card::PSolid(p) => self.property(m, p.pid, Property::Solid(p), span),
-            Card::PIhex(p) => self.property(m, p.pid, Property::Ihex(p), span),
+            Card::PSolid(p) => self.solid_property(m, p.pid, Property::Solid(p), span),
+            Card::PIhex(p) => self.solid_property(m, p.pid, Property::Ihex(p), span),
+            Card::PComps(p) => self.solid_property(m, p.pid, Property::CompositeSolid(p), span),
             Card::PBush(p) => self.property(m, p.pid, Property::Bush(p), span),
             Card::PComp(p) => self.property(m, p.pid, Property::Composite(p), span),
             Card::ScalarProperty(p) => {
@@ -549,6 +551,12 @@ impl Collector<'_> {
         self.insert(&mut m.properties, pid, p, span, property_card, "property");
     }
 
+    /// A property of the solid elements: the solid family's own PID space (MSC's).
+    fn solid_property(&mut self, m: &mut Model, pid: u32, p: Property, span: Span) {
+        let what = "solid element property";
+        self.insert(&mut m.solid_properties, pid, p, span, property_card, what);
+    }
+
     fn material(&mut self, m: &mut Model, mid: u32, x: Material, span: Span) {
         self.insert(&mut m.materials, mid, x, span, material_card, "material");
     }
@@ -562,6 +570,7 @@ pub fn property_card(p: &Property) -> CardId {
         Property::Shear(x) => x.card,
         Property::Composite(x) => x.card,
         Property::Solid(x) => x.card,
+        Property::CompositeSolid(x) => x.card,
         Property::Ihex(x) => x.card,
         Property::Bush(x) => x.card,
         Property::Scalar(x) => x.card,

@@ -24,7 +24,7 @@ use crate::cards::{
     aero, aesurf, ase, aset, caero1, cbar, cbush, conm2, coord, crod, cshear, cshell, csolid,
     damper, design, dmig, dynamic, dynload, eigrl, flutter, grid, lists, load, mat1, mat2, mat4,
     mat8, mat9, matt1, membrane, mkaero, mpc, n95_solids, param, pbar, pcomp, pload, pload1, prod,
-    pshell, pzt, rbe, rfa, rigid, scalar, spc, spline, spoint, suport, tablem, temp,
+    pshell, pzt, rbe, rfa, rigid, rsscon, scalar, spc, spline, spoint, suport, tablem, temp,
 };
 use crate::deck::Deck;
 use crate::diag::Diagnostics;
@@ -59,6 +59,8 @@ pub enum Element {
     Rbe2(rbe::Rbe2),
     Rbe3(rbe::Rbe3),
     Rigid(rigid::Rigid),
+    /// RSSCON (a shell-to-solid tie, kept with the rigid elements).
+    Rsscon(rsscon::Rsscon),
 }
 
 impl Element {
@@ -77,6 +79,7 @@ impl Element {
             Element::Rbe2(r) => Some(r.eid),
             Element::Rbe3(r) => Some(r.eid),
             Element::Rigid(r) => Some(r.eid),
+            Element::Rsscon(r) => Some(r.eid),
             _ => None,
         }
     }
@@ -101,6 +104,7 @@ impl Element {
             Element::Rbe2(e) => e.card,
             Element::Rbe3(e) => e.card,
             Element::Rigid(e) => e.card,
+            Element::Rsscon(e) => e.card,
         }
     }
 }
@@ -115,6 +119,8 @@ pub enum Property {
     Shear(cshear::PShear),
     Composite(pcomp::PComp),
     Solid(csolid::PSolid),
+    /// PCOMPS: the layered solid.
+    CompositeSolid(crate::cards::pcomps::PComps),
     /// NASTRAN-95's PIHEX of the CIHEX1/2/3.
     Ihex(n95_solids::PIhex),
     Bush(cbush::PBush),
@@ -158,7 +164,12 @@ pub struct Model {
     /// RBE2, RBE3, RBAR, RBE1, RROD, CRIGDi in card order: NASTRAN keeps rigid elements
     /// apart from the others (their IDs may repeat those of structural elements).
     pub rigid_elements: Vec<Element>,
+    /// The properties of the line, surface, bush and scalar elements (PBAR, PSHELL, PCOMP, ...).
     pub properties: BTreeMap<u32, Property>,
+    /// The properties of the solid elements (PSOLID, PCOMPS, PIHEX): MSC numbers property
+    /// IDs per element family, so a PSOLID may share its PID with a PSHELL (a CHEXA finds
+    /// only the former, a CQUAD4 only the latter).
+    pub solid_properties: BTreeMap<u32, Property>,
     /// PTRMEM, PQDMEM, PQDMEM1, PQDMEM2 by family and PID (each family numbers its own).
     pub membrane_properties: BTreeMap<membrane::MembraneKind, BTreeMap<u32, membrane::PMembrane>>,
     pub materials: BTreeMap<u32, Material>,

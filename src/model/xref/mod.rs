@@ -161,7 +161,30 @@ impl<'a> Checker<'a> {
         allowed: &[&str],
     ) -> Option<&'a Property> {
         let m = self.m;
-        match m.properties.get(&pid) {
+        self.property_in(&m.properties, card, pos, pid, allowed)
+    }
+
+    /// The property `pid` of a solid element (the solid family's PID space).
+    fn solid_property(
+        &mut self,
+        card: CardId,
+        pos: usize,
+        pid: u32,
+        allowed: &[&str],
+    ) -> Option<&'a Property> {
+        let m = self.m;
+        self.property_in(&m.solid_properties, card, pos, pid, allowed)
+    }
+
+    fn property_in(
+        &mut self,
+        map: &'a std::collections::BTreeMap<u32, Property>,
+        card: CardId,
+        pos: usize,
+        pid: u32,
+        allowed: &[&str],
+    ) -> Option<&'a Property> {
+        match map.get(&pid) {
             None => {
                 self.missing(
                     card,
@@ -197,7 +220,7 @@ pub fn check(m: &Model, deck: &Deck, diags: &mut Diagnostics) {
     for p in m.membrane_properties.values().flat_map(|f| f.values()) {
         c.material(p.card, p.mid_pos, p.mid, &["MAT1", "MAT2"]);
     }
-    for p in m.properties.values() {
+    for p in m.properties.values().chain(m.solid_properties.values()) {
         property(&mut c, p);
     }
     constraints_and_loads(&mut c);
@@ -338,10 +361,15 @@ fn element(c: &mut Checker, e: &Element) {
             }
             match x.form {
                 SolidForm::Psolid => {
-                    c.property(x.card, 3, x.pid, &["PSOLID"]);
+                    let allowed: &[&str] = if x.kind == crate::cards::csolid::SolidCard::Tetra {
+                        &["PSOLID"]
+                    } else {
+                        &["PSOLID", "PCOMPS"]
+                    };
+                    c.solid_property(x.card, 3, x.pid, allowed);
                 }
                 SolidForm::Ihex => {
-                    c.property(x.card, 3, x.pid, &["PIHEX"]);
+                    c.solid_property(x.card, 3, x.pid, &["PIHEX"]);
                 }
                 SolidForm::Tetrahedra { .. } => c.material(x.card, 3, x.pid, &["MAT1"]),
             }
@@ -366,10 +394,50 @@ fn element(c: &mut Checker, e: &Element) {
                 c.grid_at(x.card, span, g);
             }
         }
+        Element::Rsscon(x) => rsscon(c, x),
         Element::Rbe3(x) => {
             c.grid(x.card, 4, x.refgrid);
             for grp in &x.groups {
                 for &(g, span) in &grp.grids {
+                    c.grid_at(x.card, span, g);
+                }
+            }
+        }
+    }
+}
+
+/// RSSCON: a shell element and a solid element (ELEM), or grids (GRID).
+fn rsscon(c: &mut Checker, x: &crate::cards::rsscon::Rsscon) {
+    use crate::cards::rsscon::RssconKind;
+    match &x.kind {
+        RssconKind::Elements { shell, solid } => {
+            for (&(eid, span), want) in [(shell, "shell"), (solid, "solid")] {
+                let found = c.m.elements.get(&eid);
+                let ok = match (want, found) {
+                    (_, None) => {
+                        c.missing_at(x.card, span, &format!("{want} element"), eid);
+                        continue;
+                    }
+                    ("shell", Some(e)) => {
+                        matches!(e, Element::Shell(_) | Element::QuadraticShell(_))
+                    }
+                    (_, Some(e)) => matches!(e, Element::Solid(_)),
+                };
+                if !ok {
+                    let name = found.map(|e| c.name(e.card()).to_string());
+                    let pos = if want == "shell" { 4 } else { 5 };
+                    let what = if want == "shell" {
+                        "shell element (CQUAD4, CTRIA3, CQUAD8, CTRIA6)"
+                    } else {
+                        "solid element (CHEXA, CPENTA, CTETRA)"
+                    };
+                    c.wrong_kind(x.card, pos, what, eid, &name.unwrap_or_default());
+                }
+            }
+        }
+        RssconKind::Grids(links) => {
+            for l in links {
+                for (g, span) in [l.shell, l.a, l.b] {
                     c.grid_at(x.card, span, g);
                 }
             }
@@ -405,6 +473,14 @@ fn property(c: &mut Checker, p: &Property) {
             c.material(p.card, 3, p.mid, &["MAT1", "MAT9"]);
             if let Some(cid) = p.cordm {
                 c.coord(p.card, 4, cid);
+            }
+        }
+        Property::CompositeSolid(p) => {
+            for ply in &p.plies {
+                c.material(p.card, ply.pos, ply.mid, &["MAT1", "MAT9"]);
+            }
+            if let Some(cid) = p.cordm {
+                c.coord(p.card, 3, cid);
             }
         }
         Property::Ihex(p) => {
