@@ -445,12 +445,12 @@ fn compare_displacements(
     }
 }
 
+/// Named column ranges of a force row.
+type ForceGroups = Vec<(&'static str, std::ops::Range<usize>)>;
+
 /// The column groups of a printed force row (scripts/corpus/force_tables.py) and our record's
 /// values in that order.
-fn force_row(
-    kind: &str,
-    rec: &Value,
-) -> Option<(Vec<(&'static str, std::ops::Range<usize>)>, Vec<f64>)> {
+fn force_row(kind: &str, rec: &Value) -> Option<(ForceGroups, Vec<f64>)> {
     let list = |k: &str| -> Vec<f64> {
         rec[k]
             .as_array()

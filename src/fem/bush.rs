@@ -116,9 +116,10 @@ mod tests {
         let f = bush_force(&xa, &xb, &r, &p, &k, &u);
         assert!((f[0] - 0.5).abs() < 1e-14 && f[1].abs() < 1e-14, "{f:?}");
         let mut u = SMatrix::<f64, 12, 1>::zeros();
-        u[11] = 0.2; // GB rotates about z: P moves by -0.2 * 1.0 in y relative to GB
+        u[11] = 0.2; // GB rotates about z; P sits 1.0 before GB
         let f = bush_force(&xa, &xb, &r, &p, &k, &u);
-        assert!((f[1] - 3.0 * (-1.0) * 0.2).abs() < 1e-14, "{f:?}");
+        // P moves by -0.2 in y with GB, so the spring is compressed laterally: K2 (-0.2).
+        assert!((f[1] + 3.0 * 0.2).abs() < 1e-14, "{f:?}");
         assert!((f[5] - 7.0 * 0.2).abs() < 1e-14, "{f:?}");
     }
 }
