@@ -54,23 +54,7 @@ fn bad_elbows_are_located_errors() {
              MAT1,9,1.e7,,.3\nENDDATA\n"
         )
     };
-    let errors = |text: &str| {
-        let mut d = smartase::diag::Diagnostics::default();
-        let deck = smartase::deck::read_deck_str("bad.bdf", text, common::root(), &mut d);
-        let m = smartase::model::Model::build(&deck, smartase::model::Unsupported::Error, &mut d);
-        let mut out: Vec<String> = d
-            .list
-            .iter()
-            .filter(|x| x.severity == smartase::diag::Severity::Error)
-            .map(|x| x.message.clone())
-            .collect();
-        if out.is_empty() {
-            if let Err(e) = smartase::solve::run(&m, &deck) {
-                out.extend(e.iter().map(|x| x.message.clone()));
-            }
-        }
-        out
-    };
+    let errors = common::error_messages;
     let e = errors(&deck("CELBOW,1,5,1,2,0.,1.,0.,1", "200."));
     assert!(e.iter().any(|m| m.contains("BETA = 200")), "{e:?}");
     let e = errors(&deck("CELBOW,1,5,1,2,0.,1.,0.,2", "90."));

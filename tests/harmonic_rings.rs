@@ -135,21 +135,7 @@ fn bad_harmonic_rings_are_errors() {
              RINGAX,2,,20.,0.,,,3456\nRINGAX,3,,20.,1.,,,3456\nRINGAX,4,,1.,1.,,,3456\n\
              PTRAPAX,7,,9\nMAT1,9,1.e7,,.3\n{bulk}ENDDATA\n"
         );
-        let mut d = smartase::diag::Diagnostics::default();
-        let deck = smartase::deck::read_deck_str("bad.bdf", &text, common::root(), &mut d);
-        let m = smartase::model::Model::build(&deck, smartase::model::Unsupported::Error, &mut d);
-        let mut out: Vec<String> = d
-            .list
-            .iter()
-            .filter(|x| x.severity == smartase::diag::Severity::Error)
-            .map(|x| x.message.clone())
-            .collect();
-        if out.is_empty() {
-            if let Err(e) = smartase::solve::run(&m, &deck) {
-                out.extend(e.iter().map(|x| x.message.clone()));
-            }
-        }
-        out
+        common::error_messages(&text)
     };
     let e = errors("CTRIAAX,2,7,1,2,3\nPRESAX,1,10.,1,4,0.,10.\n");
     assert!(e.iter().any(|m| m.contains("is a PTRAPAX")), "{e:?}");

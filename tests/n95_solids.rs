@@ -12,9 +12,6 @@
 mod common;
 
 use common::{floats, solve_text};
-use smartase::deck::read_deck_str;
-use smartase::diag::Diagnostics;
-use smartase::model::{Model, Unsupported};
 
 const E: f64 = 1000.0;
 const NU: f64 = 0.25;
@@ -180,22 +177,7 @@ fn mat6_as_the_mat1_matrix_gives_the_mat1_result() {
 
 /// The error messages of a deck that must not read.
 fn errors(bulk: &str) -> Vec<String> {
-    let mut d = Diagnostics::default();
-    let text = deck("LOAD = 2\n", bulk);
-    let deck = read_deck_str("bad.bdf", &text, std::path::Path::new("."), &mut d);
-    let m = Model::build(&deck, Unsupported::Error, &mut d);
-    let mut out: Vec<String> = d
-        .list
-        .iter()
-        .filter(|x| x.severity == smartase::diag::Severity::Error)
-        .map(|x| x.message.clone())
-        .collect();
-    if out.is_empty() {
-        if let Err(e) = smartase::solve::run(&m, &deck) {
-            out.extend(e.iter().map(|x| x.message.clone()));
-        }
-    }
-    out
+    common::error_messages(&deck("LOAD = 2\n", bulk))
 }
 
 #[test]

@@ -11,9 +11,6 @@ mod common;
 
 use common::{corpus_reference, floats, solve_file, solve_text};
 use nalgebra::Vector3;
-use smartase::deck::read_deck_str;
-use smartase::diag::Diagnostics;
-use smartase::model::{Model, Unsupported};
 
 const T: [f64; 3] = [1e-3, -2e-3, 5e-4];
 const THETA: [f64; 3] = [1e-3, 2e-3, 3e-3];
@@ -96,21 +93,7 @@ fn a_tied_shell_follows_the_solid_rigidly() {
 }
 
 fn errors(text: &str) -> Vec<String> {
-    let mut d = Diagnostics::default();
-    let deck = read_deck_str("t.bdf", text, std::path::Path::new("."), &mut d);
-    let m = Model::build(&deck, Unsupported::Error, &mut d);
-    let mut out: Vec<String> = d
-        .list
-        .iter()
-        .filter(|x| x.severity == smartase::diag::Severity::Error)
-        .map(|x| x.message.clone())
-        .collect();
-    if out.is_empty() {
-        if let Err(e) = smartase::solve::run(&m, &deck) {
-            out.extend(e.iter().map(|x| x.message.clone()));
-        }
-    }
-    out
+    common::error_messages(text)
 }
 
 #[test]

@@ -115,3 +115,23 @@ pub fn run_deck(deck: &str) -> (Value, String, std::path::PathBuf) {
     let f06 = std::fs::read_to_string(dir.join(format!("{stem}.f06"))).unwrap();
     (json, f06, dir)
 }
+
+/// The error messages of a deck text: those of reading and cross-referencing it, else (when
+/// it reads) those of its solution.
+pub fn error_messages(text: &str) -> Vec<String> {
+    let mut d = Diagnostics::default();
+    let deck = read_deck_str("bad.bdf", text, root(), &mut d);
+    let m = Model::build(&deck, Unsupported::Error, &mut d);
+    let mut out: Vec<String> = d
+        .list
+        .iter()
+        .filter(|x| x.severity == smartase::diag::Severity::Error)
+        .map(|x| x.message.clone())
+        .collect();
+    if out.is_empty() {
+        if let Err(e) = smartase::solve::run(&m, &deck) {
+            out.extend(e.iter().map(|x| x.message.clone()));
+        }
+    }
+    out
+}
