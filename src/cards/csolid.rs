@@ -154,24 +154,29 @@ pub struct PSolid {
     pub card: CardId,
 }
 
+/// A CORDM field: `Some(cid)` (blank or 0 = basic), `None` for -1 (the element system).
+pub(crate) fn cordm_field(r: &mut CardReader, pos: usize) -> Option<u32> {
+    match r.opt_int(pos, "CORDM") {
+        None | Some(0) => Some(0),
+        Some(-1) => None,
+        Some(c) if c > 0 && c < 100_000_000 => Some(c as u32),
+        Some(c) => {
+            r.error(
+                pos,
+                "CORDM",
+                format!("{c} is not -1, 0 or a system ID"),
+                "bad CORDM",
+            );
+            Some(0)
+        }
+    }
+}
+
 impl PSolid {
     pub fn parse(r: &mut CardReader, card: CardId) -> PSolid {
         let pid = r.id(2, "PID");
         let mid = r.id(3, "MID");
-        let cordm = match r.opt_int(4, "CORDM") {
-            None | Some(0) => Some(0),
-            Some(-1) => None,
-            Some(c) if c > 0 && c < 100_000_000 => Some(c as u32),
-            Some(c) => {
-                r.error(
-                    4,
-                    "CORDM",
-                    format!("{c} is not -1, 0 or a system ID"),
-                    "bad CORDM",
-                );
-                Some(0)
-            }
-        };
+        let cordm = cordm_field(r, 4);
         for (pos, name) in [(5, "IN"), (6, "STRESS"), (7, "ISOP")] {
             if !r.text_at(pos).is_empty() {
                 r.warn(

@@ -49,20 +49,7 @@ pub struct PComps {
 impl PComps {
     pub fn parse(r: &mut CardReader, card: CardId) -> PComps {
         let pid = r.id(2, "PID");
-        let cordm = match r.opt_int(3, "CORDM") {
-            None | Some(0) => Some(0),
-            Some(-1) => None,
-            Some(c) if c > 0 && c < 100_000_000 => Some(c as u32),
-            Some(c) => {
-                r.error(
-                    3,
-                    "CORDM",
-                    format!("{c} is not -1, 0 or a system ID"),
-                    "bad CORDM",
-                );
-                Some(0)
-            }
-        };
+        let cordm = super::csolid::cordm_field(r, 3);
         let psdir = r.opt_int(4, "PSDIR").unwrap_or(13);
         if psdir != 13 {
             let known = [12, 21, 23, 31, 32].contains(&psdir);

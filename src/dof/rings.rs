@@ -49,13 +49,7 @@ pub fn ring(b: &ElementBuilder, m: &Model, e: &CRing) -> Result<Ring, DofError> 
         r,
         z,
         theta_deg: e.theta,
-        mat: RingMaterial {
-            e: iso.e,
-            nu: iso.nu,
-            g: iso.g,
-            rho: iso.rho,
-            alpha: mat.a,
-        },
+        mat: RingMaterial::of(&iso, mat.a),
     })
 }
 

@@ -37,6 +37,19 @@ pub struct RingMaterial {
     pub alpha: f64,
 }
 
+impl RingMaterial {
+    /// The ring material of a MAT1 (its isotropic constants) and expansion coefficient.
+    pub fn of(iso: &super::materials::Isotropic, alpha: f64) -> RingMaterial {
+        RingMaterial {
+            e: iso.e,
+            nu: iso.nu,
+            g: iso.g,
+            rho: iso.rho,
+            alpha,
+        }
+    }
+}
+
 /// A ring: corner radii and heights in card order (3 or 4 corners) and TH (degrees).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Ring {
