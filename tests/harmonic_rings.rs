@@ -11,13 +11,9 @@ const P: f64 = 100.0;
 const A: f64 = 1.0;
 const B: f64 = 2.0;
 
-/// Lamé's thick-walled cylinder in plane strain under internal pressure p (Timoshenko &
-/// Goodier, Theory of Elasticity, 33): u(r) = (1 + nu) / E [(1 - 2 nu) C1 r + C2 / r],
-/// C1 = p a^2 / (b^2 - a^2), C2 = p a^2 b^2 / (b^2 - a^2).
+/// The radial displacement of the cylinder ([`common::lame`]).
 fn lame(r: f64) -> f64 {
-    let c1 = P * A * A / (B * B - A * A);
-    let c2 = P * A * A * B * B / (B * B - A * A);
-    (1.0 + NU) / E * ((1.0 - 2.0 * NU) * c1 * r + c2 / r)
+    common::lame(r, E, NU, P, A, B)
 }
 
 /// `n` harmonic rings across the wall, one high; rings 1..=n+1 at z = 0, 101.. at z = h,

@@ -135,3 +135,13 @@ pub fn error_messages(text: &str) -> Vec<String> {
     }
     out
 }
+
+/// Lamé's thick-walled cylinder in plane strain (w = 0), bore radius `a`, outer `b`, under
+/// internal pressure `p` (Timoshenko & Goodier, Theory of Elasticity, 33): the radial
+/// displacement u(r) = (1 + nu) / E [(1 - 2 nu) C1 r + C2 / r], C1 = p a^2 / (b^2 - a^2),
+/// C2 = p a^2 b^2 / (b^2 - a^2).
+pub fn lame(r: f64, e: f64, nu: f64, p: f64, a: f64, b: f64) -> f64 {
+    let c1 = p * a * a / (b * b - a * a);
+    let c2 = p * a * a * b * b / (b * b - a * a);
+    (1.0 + nu) / e * ((1.0 - 2.0 * nu) * c1 * r + c2 / r)
+}
