@@ -129,9 +129,9 @@ pub fn recover(
     // NASTRAN's moment sign: M = -int sigma z dz (MSC's and NASTRAN-95's force tables:
     // the MX of NASTRAN-95's demo t01281a and the MY of MSC's static_solid_shell_bar.f06
     // are the opposite of int sigma z dz for the same fibre stresses).
-    // Printed in the element axes, as NASTRAN prints them (MSC's default, PARAM OMID NO; the
-    // THETA = 45 CTRIA3s of NASTRAN-95's demo t01321a): resultants are stresses, turned
-    // from the material axes by T(theta)^T.
+    // Printed in the element axes, as MSC prints them by default (PARAM OMID NO; OMID YES
+    // would ask for the material axes): resultants are stresses, turned from the material
+    // axes by T(theta)^T.
     let t = strain_rotation(theta).transpose();
     let n_el = t * Vector3::new(nm[0], nm[1], nm[2]);
     let m_el = t * Vector3::new(nm[3], nm[4], nm[5]);
