@@ -140,3 +140,22 @@ fn bad_harmonic_rings_are_errors() {
     let e = errors("CTRAPAX,1,7,1,2,3,4\nPRESAX,1,10.,1,4,0.,10.\n");
     assert!(e.iter().any(|m| m.contains("20.0000 > 10")), "{e:?}");
 }
+
+/// A thermal load on harmonic rings is not formed yet: a warning at the request says so
+/// (never a silent zero load).
+#[test]
+fn thermal_load_on_harmonic_rings_is_a_warning() {
+    let text = cylinder(2, false)
+        .replace("LOAD = 1\n", "LOAD = 1\nTEMPERATURE(LOAD) = 5\n")
+        .replace("ENDDATA", "TEMPD,5,100.\nENDDATA");
+    let mut d = smartase::diag::Diagnostics::default();
+    let deck = smartase::deck::read_deck_str("hot.bdf", &text, common::root(), &mut d);
+    smartase::model::Model::build(&deck, smartase::model::Unsupported::Error, &mut d);
+    let messages: Vec<&String> = d.list.iter().map(|x| &x.message).collect();
+    assert!(
+        messages
+            .iter()
+            .any(|m| m.contains("CTRAPAX / CTRIAAX take no thermal load")),
+        "{messages:?}"
+    );
+}

@@ -817,6 +817,7 @@ fn case_control(c: &mut Checker) {
             Element::Ring(_) => "NASTRAN-95's axisymmetric rings",
             Element::RingAx(_) => "NASTRAN-95's harmonic rings",
             Element::Elbow(_) => "NASTRAN-95's elbows (CELBOW)",
+            Element::Cone(_) => "NASTRAN-95's conical shells (CCONEAX)",
             Element::Genel(_) => "GENEL",
             _ => continue,
         };
@@ -827,7 +828,7 @@ fn case_control(c: &mut Checker) {
     families.sort_unstable();
     not_recovered(c, families, &["FORCE"]);
     selections(c);
-    elbow_thermal_loads(c);
+    no_thermal_loads(c);
 }
 
 /// One warning when a subcase asks for `keys` (element output) of element families that
@@ -858,31 +859,48 @@ fn not_recovered(c: &mut Checker, families: Vec<&str>, keys: &[&'static str]) {
     }
 }
 
-/// NASTRAN-95 forms no thermal load for CELBOW (its message 4015): neither does smartase,
-/// and it says so once per deck where a temperature load meets an elbow.
-fn elbow_thermal_loads(c: &mut Checker) {
+/// Elements that take no thermal load, said once per family where a temperature load meets
+/// them: CELBOW as NASTRAN-95 (its message 4015), the conical shells and harmonic rings
+/// because smartase forms none for them yet.
+fn no_thermal_loads(c: &mut Checker) {
     let m = c.m;
-    let Some(elbow) = m.elements.values().find_map(|e| match e {
-        Element::Elbow(x) => Some(x.card),
-        _ => None,
-    }) else {
-        return;
-    };
     let request = m.case.subcases.iter().find_map(|sc| {
         sc.selects
             .iter()
             .find(|(key, _)| matches!(**key, "TEMPERATURE(LOAD)" | "TEMPERATURE(BOTH)"))
             .map(|(_, &(_, span))| span)
     });
-    if let Some(span) = request {
-        c.diags.push(
-            Diagnostic::warning(
-                "model::no-thermal-load",
+    let Some(span) = request else {
+        return;
+    };
+    let mut said: Vec<&str> = Vec::new();
+    for e in m.elements.values() {
+        let (card, message) = match e {
+            Element::Elbow(x) => (
+                x.card,
                 "CELBOW takes no thermal load (as in NASTRAN-95, message 4015): the elbows' \
                  thermal expansion is left out",
-            )
-            .label(span, "a thermal load")
-            .label(c.deck.bulk[elbow].field_span(1), "an elbow"),
+            ),
+            Element::Cone(x) => (
+                x.card,
+                "CCONEAX takes no thermal load in smartase yet: the conical shells' thermal \
+                 expansion is left out",
+            ),
+            Element::RingAx(x) => (
+                x.card,
+                "CTRAPAX / CTRIAAX take no thermal load in smartase yet: the harmonic rings' \
+                 thermal expansion is left out",
+            ),
+            _ => continue,
+        };
+        if said.contains(&message) {
+            continue;
+        }
+        said.push(message);
+        c.diags.push(
+            Diagnostic::warning("model::no-thermal-load", message)
+                .label(span, "a thermal load")
+                .label(c.deck.bulk[card].field_span(1), "such an element"),
         );
     }
 }
