@@ -22,7 +22,6 @@ import argparse
 import collections
 import hashlib
 import os
-import subprocess
 import sys
 import tempfile
 
@@ -30,17 +29,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, HERE)
 import references  # noqa: E402  (the JSON layout and INDEX rows)
+from check_references_pynastran import git_show  # noqa: E402
 
 KIND = "MSC .op2 (read by pyNastran)"
-
-
-def git_show(mirror, path):
-    try:
-        return subprocess.run(["git", "--git-dir", mirror, "show", "HEAD:" + path],
-                              stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-                              check=True).stdout
-    except subprocess.CalledProcessError:
-        return None
 
 
 def sig7(x):

@@ -176,34 +176,19 @@ pub fn element_strains_at(
 impl ElementStrains {
     /// The results of the elements in `ids` (ascending) only.
     pub fn only(&self, ids: &[u32]) -> ElementStrains {
-        let keep = |eid: u32| ids.binary_search(&eid).is_ok();
+        fn keep<T: Clone>(list: &[T], ids: &[u32], eid: impl Fn(&T) -> u32) -> Vec<T> {
+            list.iter()
+                .filter(|x| ids.binary_search(&eid(x)).is_ok())
+                .cloned()
+                .collect()
+        }
         ElementStrains {
-            shells: self
-                .shells
-                .iter()
-                .filter(|x| keep(x.eid))
-                .cloned()
-                .collect(),
-            composites: self
-                .composites
-                .iter()
-                .filter(|x| keep(x.eid))
-                .cloned()
-                .collect(),
-            bars: self.bars.iter().filter(|x| keep(x.eid)).cloned().collect(),
-            rods: self.rods.iter().filter(|x| keep(x.eid)).cloned().collect(),
-            bushes: self
-                .bushes
-                .iter()
-                .filter(|x| keep(x.eid))
-                .cloned()
-                .collect(),
-            springs: self
-                .springs
-                .iter()
-                .filter(|x| keep(x.eid))
-                .cloned()
-                .collect(),
+            shells: keep(&self.shells, ids, |x| x.eid),
+            composites: keep(&self.composites, ids, |x| x.eid),
+            bars: keep(&self.bars, ids, |x| x.eid),
+            rods: keep(&self.rods, ids, |x| x.eid),
+            bushes: keep(&self.bushes, ids, |x| x.eid),
+            springs: keep(&self.springs, ids, |x| x.eid),
         }
     }
 }
